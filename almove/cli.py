@@ -150,9 +150,10 @@ def run_program(path: str, stdout: TextIO, stderr: TextIO, *, display_name: str 
             _pyplot()  # fail before running if matplotlib is missing
         viewer = None
         if view:
-            from .output.viewer import open_viewer
+            from .output.viewer import open_viewer, watch_interrupts
 
             viewer = open_viewer()
+            watch_interrupts()
             stdout.write(f"viewer: {viewer.url()}\n")
             stdout.flush()
         try:

@@ -175,6 +175,7 @@ class LimitError(ExecutionError):
                  bound: float | None = None, quantity: str = ""):
         super().__init__(message, span, hint)
         self.joint, self.time, self.value, self.bound, self.quantity = joint, time, value, bound, quantity
+        self.suggestion: float | None = None  # [s] a duration that fits, when one is suggested
 
 
 class ModelError(StaticError):

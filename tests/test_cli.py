@@ -153,3 +153,21 @@ def test_repl_commands_where_plan_save_load_reset(tmp_path):
     # The input that failed its check is not saved.
     assert saved.read_text() == "arm a = onelink;\nmove a to joints(30*deg) with duration = 1*seconds;\n"
     assert "cannot add a length (m) and a time (s)" in result.stderr
+
+
+def test_ctrl_c_during_a_long_run_ends_it_at_once_with_130(tmp_path):
+    """Ctrl-C while a program still runs (here an endless loop far from its step limit) stops
+    the process with 130 and no traceback, instead of waiting for the program to end."""
+    import signal
+    import time
+
+    program = tmp_path / "endless.al"
+    program.write_text("scalar i;\ni <- 0;\nwhile true do i <- i + 1;\n")
+    process = subprocess.Popen([sys.executable, "-m", "almove", "run", str(program), "--max-steps", "1000000000"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(2.0)  # well into the loop
+    assert process.poll() is None
+    process.send_signal(signal.SIGINT)
+    _, err = process.communicate(timeout=20)
+    assert process.returncode == 130
+    assert "Traceback" not in err

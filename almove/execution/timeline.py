@@ -53,26 +53,36 @@ class ArmTimeline:
 
     def state(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(q, qd, qdd, hand) of the arm at each time in ``t`` (sorted)."""
-        n = len(t)
-        q = np.tile(self.start_q, (n, 1))
-        qd = np.zeros((n, len(self.start_q)))
-        qdd = np.zeros_like(qd)
-        for m in self.motions:
+        n, dof = len(t), len(self.start_q)
+        q = np.empty((n, dof))
+        qd = np.zeros((n, dof))
+        qdd = np.zeros((n, dof))
+        held, done = self.start_q, 0
+        motions = self.motions
+        if n and motions:
+            # Only the motions that overlap these times (a block of a long run) are evaluated;
+            # before the first of them the arm is where the one before it left it.
+            ends = np.array([m.t1 for m in motions])
+            first = int(np.searchsorted(ends, t[0] - MERGE_TOLERANCE, side="left"))
+            starts = np.array([m.t0 for m in motions])
+            last = int(np.searchsorted(starts, t[-1] + MERGE_TOLERANCE, side="right"))
+            if first > 0:
+                held = motions[first - 1].end
+            motions = motions[first:last]
+        for m in motions:
             # From its start on, the arm is where this motion puts it (held after its end);
             # at the time one motion ends and the next starts, the next one's state holds.
-            after = t >= m.t0 - MERGE_TOLERANCE
-            if not after.any():
-                continue
-            inside = after & (t <= m.t1 + MERGE_TOLERANCE)
-            q[after] = m.segments[-1].q1
-            qd[after] = 0.0
-            qdd[after] = 0.0
-            if inside.any():
-                q[inside], qd[inside], qdd[inside] = m.at(np.clip(t[inside], m.t0, m.t1))
+            a = int(np.searchsorted(t, m.t0 - MERGE_TOLERANCE, side="left"))
+            b = int(np.searchsorted(t, m.t1 + MERGE_TOLERANCE, side="right"))
+            q[done:a] = held
+            if a < b:
+                m.fill(np.clip(t[a:b], m.t0, m.t1), q[a:b], qd[a:b], qdd[a:b])
+            held, done = m.end, max(b, done)
+        q[done:] = held
         hand = np.full(n, self.start_hand)
-        for h in self.hand_moves:
-            after = t >= h.t0 - MERGE_TOLERANCE
-            hand[after] = h.at(t[after])
+        starts = np.searchsorted(t, [h.t0 - MERGE_TOLERANCE for h in self.hand_moves], side="left")
+        for h, a, b in zip(self.hand_moves, starts, [*starts[1:], n]):
+            hand[a:b] = h.at(t[a:b])  # held at its end until the next hand move begins
         return q, qd, qdd, hand
 
 

@@ -18,11 +18,11 @@ import numpy as np
 from ..errors import (AbortError, AffixmentError, ArithmeticFault, ArmParameterError, DeadlockError, ExecutionError,
                       JointLimitError, LimitError, PlanningError, RuntimeDimensionError, Span, StepLimitError, UninitializedError)
 from ..execution.timeline import ArmTimeline, HandMove, check_samples
-from ..execution.trajectory import Trajectory, assemble, merge_times
+from ..execution.trajectory import Recording, merge_times
 from ..lang import ast
 from ..planning.cartesian import plan_cartesian_motion
 from ..planning.joint import plan_joint_motion
-from ..planning.plan import Motion, sample_times
+from ..planning.plan import Motion, Segment, sample_times
 from ..values import operations as ops
 from ..values.dimension import DIMENSIONLESS, LENGTH, TIME
 from ..values.format import format_value
@@ -111,7 +111,7 @@ def truncate(motion: Motion, t_stop: float) -> Motion:
         if seg.t1 > t_stop:
             seg = replace(seg, duration=t_stop - seg.t0)
         kept.append(seg)
-    return replace(motion, duration=t_stop - motion.t0, segments=tuple(kept),
+    return replace(motion, duration=t_stop - motion.t0, segments=tuple(kept), target=None,
                    notes=motion.notes + (f"stopped by a monitor at t = {t_stop:.3f} s",))
 
 
@@ -182,6 +182,7 @@ class Interpreter:
         self.write = write
         self.max_steps = max_steps
         self.steps = 0
+        self.cancelled = False
         self.models = models or ModelCatalog()
         prelude = prelude_env()
         # The default arm is built when a program first uses it.
@@ -208,6 +209,7 @@ class Interpreter:
     # -- entry point
     def run(self, program: ast.Program) -> None:
         self.steps = 0
+        self.cancelled = False
         for item in self._stmts(program.body, self.globals, self.thread, new_scope=False):
             if isinstance(item, Blocked):
                 raise _deadlock(item)
@@ -226,6 +228,9 @@ class Interpreter:
         self._clock = thread.clock
         self.current = s.span  # where an unexpected failure is reported
         self.steps += 1
+        if self.cancelled:
+            self.cancelled = False
+            raise KeyboardInterrupt
         if self.steps > self.max_steps:
             raise StepLimitError(f"the program executed more than {self.max_steps:,} statements",
                                  s.span, hint="an endless loop? raise the limit with --max-steps N")
@@ -400,7 +405,7 @@ class Interpreter:
             motion = self._execute(motion, arm, opts, env, s)
         timeline.motions.append(motion)
         self.motions.append(motion)
-        arm.q = motion.segments[-1].q1.copy()
+        arm.q = motion.end.copy()
         self._carry(arm)
         if self.report is not None:
             self.report(_summary(motion, arm) + "\n")
@@ -411,12 +416,20 @@ class Interpreter:
 
     def _execute(self, motion: Motion, arm: Arm, opts, env: Env, s: ast.Move) -> Motion:
         """Sample the motion, check every sample against the arm's limits, run its monitors;
-        a monitor's ``stop`` ends the motion at that sample."""
+        a monitor's ``stop`` ends the motion at that sample.
+
+        A joint-space motion's limits were checked when it was planned, on the exact extremes
+        of its polynomials (between samples too), so it is sampled here only for monitors."""
         times = sample_times(motion.t0, motion.duration, self.rate)
+        closed_form = all(isinstance(seg, Segment) for seg in motion.segments)
+        if closed_form and not opts.monitors:
+            self.sample_groups.append(times)
+            return motion
         q, qd, qdd = motion.at(times)
         model = arm.model
-        check_samples(arm.name, motion, times, q, qd, qdd, model.qmin, model.qmax, model.vmax, model.amax,
-                      tuple(model.unit_of(j) for j in range(model.dof)), s.span)
+        if not closed_form:
+            check_samples(arm.name, motion, times, q, qd, qdd, model.qmin, model.qmax, model.vmax, model.amax,
+                          tuple(model.unit_of(j) for j in range(model.dof)), s.span)
         if opts.monitors:
             stop_at = self._monitor(opts.monitors, arm, times, q, qd, qdd, env)
             if stop_at is not None:
@@ -463,18 +476,25 @@ class Interpreter:
         thread.clock += duration
         yield ADVANCED
 
-    def trajectories(self) -> dict[str, Trajectory]:
-        """Every arm's trajectory on the run's one time axis."""
+    def trajectories(self) -> Recording:
+        """Every arm's trajectory on the run's one time axis (sampled when asked for)."""
         times = merge_times(self.sample_groups + [np.array([self.thread.clock])])
-        out = {}
+        arms = {}
         for name, arm in self.arms.items():
             timeline = self.timelines.get(name) or ArmTimeline(name, arm.q.copy(), arm.hand)
-            out[name] = assemble(timeline, times, lambda qs, arm=arm: _tool_points(arm, qs))
-        return out
+            arms[name] = (timeline, lambda qs, arm=arm: _tool_points(arm, qs))
+        return Recording(times, arms)
+
+    def cancel(self) -> None:
+        """Stop the run at its next statement (Ctrl-C from another thread)."""
+        self.cancelled = True
 
     def _tick(self, s: ast.Stmt) -> None:
         """Loops count each iteration as a step, so that an empty endless loop stops too."""
         self.steps += 1
+        if self.cancelled:
+            self.cancelled = False
+            raise KeyboardInterrupt
         if self.steps > self.max_steps:
             raise StepLimitError(f"the program executed more than {self.max_steps:,} statements",
                                  s.span, hint="an endless loop? raise the limit with --max-steps N")

@@ -116,7 +116,7 @@ class Session:
         self._output = []
         self._checker.base_dir = _program_dir(filename)
         try:
-            _on_deep_stack(lambda: self._interpreter.run(self._checker.check(parse(source))))
+            _on_deep_stack(lambda: self._interpreter.run(self._checker.check(parse(source))), interp.cancel)
         except AlmoveError as e:
             raise _located(e, source, filename, "".join(self._output)) from None
         except RecursionError:
@@ -141,7 +141,7 @@ RECURSION_LIMIT = 200_000
 STACK_SIZE = 1 << 30  # [bytes] of address space; only the pages used are ever touched
 
 
-def _on_deep_stack(work: Callable[[], None]) -> None:
+def _on_deep_stack(work: Callable[[], None], cancel: Callable[[], None] | None = None) -> None:
     """Run ``work`` on a thread with a deep stack, so that deep recursion in a program (or
     deeply nested source) is bounded by RECURSION_LIMIT rather than by the main thread's stack."""
     outcome: list[BaseException] = []
@@ -156,12 +156,18 @@ def _on_deep_stack(work: Callable[[], None]) -> None:
     sys.setrecursionlimit(max(old_limit, RECURSION_LIMIT))
     threading.stack_size(STACK_SIZE)
     try:
-        worker = threading.Thread(target=target, name="almove-run")
+        # A daemon, so that Ctrl-C ends the process even while a program still runs.
+        worker = threading.Thread(target=target, name="almove-run", daemon=True)
         worker.start()
     finally:
         threading.stack_size(old_size)
     try:
         worker.join()
+    except KeyboardInterrupt:
+        if cancel is not None:
+            cancel()  # the interpreter stops at its next statement
+        worker.join(timeout=1.0)
+        raise
     finally:
         sys.setrecursionlimit(old_limit)
     if outcome:

@@ -12,34 +12,35 @@ from typing import TextIO
 
 import numpy as np
 
-from ..execution.trajectory import Trajectory
+from ..execution.trajectory import Recording
 
-BLOCK = 4096  # rows formatted at a time
+BLOCK = 4096  # rows sampled and formatted at a time
 
 
-def header(trajectories: dict[str, Trajectory]) -> list[str]:
+def header(trajectories: Recording) -> list[str]:
     columns = ["t"]
-    for name, tr in trajectories.items():
+    for name in trajectories:
         arm = name.lower()
-        dof = tr.q.shape[1]
+        dof = trajectories.dof(name)
         for prefix in ("q", "qd", "qdd"):
             columns += [f"{arm}.{prefix}{j + 1}" for j in range(dof)]
         columns += [f"{arm}.x", f"{arm}.y", f"{arm}.z", f"{arm}.hand"]
     return columns
 
 
-def write_csv(out: TextIO, trajectories: dict[str, Trajectory], times: np.ndarray | None = None,
-              progress=None) -> None:
+def write_csv(out: TextIO, trajectories: Recording, progress=None) -> None:
+    """The run's samples, sampled and written BLOCK rows at a time: a long run's CSV is never
+    held whole, in memory or as text."""
     out.write(",".join(header(trajectories)) + "\n")
-    if times is None:
-        times = next(iter(trajectories.values())).t if trajectories else np.zeros(0)
-    for start in range(0, len(times), BLOCK):
-        stop = min(start + BLOCK, len(times))
-        parts = [times[start:stop, None]]
-        for tr in trajectories.values():
-            parts += [tr.q[start:stop], tr.qd[start:stop], tr.qdd[start:stop], tr.tool[start:stop],
-                      tr.hand[start:stop, None]]
-        block = np.hstack(parts)
-        out.write("".join(",".join(map(repr, row)) + "\n" for row in block.tolist()))
+    if not trajectories:
+        return
+    total, done = len(trajectories.t), 0
+    for block in trajectories.blocks(BLOCK):
+        parts = [next(iter(block.values())).t[:, None]]
+        for tr in block.values():
+            parts += [tr.q, tr.qd, tr.qdd, tr.tool, tr.hand[:, None]]
+        rows = np.hstack(parts)
+        out.write("".join(",".join(map(repr, row)) + "\n" for row in rows.tolist()))
+        done += len(rows)
         if progress is not None:
-            progress(stop, len(times))
+            progress(done, total)

@@ -8,6 +8,9 @@ the scene into that file.
 
 from __future__ import annotations
 
+import signal
+import threading
+
 import numpy as np
 
 ARM_COLOURS = (0xE07A1F, 0x2F6FB5, 0x3C9D4E, 0xB53A6F)
@@ -142,10 +145,15 @@ def open_viewer():
 
 
 def close_viewer(vis) -> None:
+    """Stop the viewer's server and drop what was still to be sent to it (a message cut off by
+    Ctrl-C would otherwise hold the process at exit)."""
     process = getattr(vis.window, "server_proc", None)
     if process is not None:
         process.kill()
         process.wait()
+    socket = getattr(vis.window, "zmq_socket", None)
+    if socket is not None:
+        socket.close(linger=0)
 
 
 def redraw(vis, arms: dict, trajectories: dict, parts: dict | None = None) -> None:
@@ -164,20 +172,31 @@ def static_html(arms: dict, trajectories: dict, parts: dict | None = None) -> st
         close_viewer(vis)
 
 
-def serve(vis, arms: dict, trajectories: dict, parts: dict | None = None) -> None:
-    """``--view``: draw the run in the live viewer ``vis`` (opened, and its URL printed, before
-    the run started), play it in real time, and serve until interrupted."""
-    import signal
-    import time
+_interrupted = threading.Event()
 
+
+def watch_interrupts() -> None:
+    """From now on Ctrl-C (SIGINT) and SIGTERM end the viewer: besides raising
+    KeyboardInterrupt where the program is, they are remembered, so that serve() stops even if
+    the exception landed in code that swallowed it."""
     def interrupted(signum, frame):
+        _interrupted.set()
         raise KeyboardInterrupt
 
+    _interrupted.clear()
+    signal.signal(signal.SIGINT, interrupted)
     signal.signal(signal.SIGTERM, interrupted)  # a terminated viewer stops its server too
+
+
+def serve(vis, arms: dict, trajectories: dict, parts: dict | None = None) -> None:
+    """``--view``: draw the run in the live viewer ``vis`` (opened, and its URL printed, before
+    the run started, and watch_interrupts() called), play it in real time, and serve until
+    interrupted."""
     try:
-        draw(vis, arms, trajectories, parts)
-        while True:
-            time.sleep(3600)
+        if not _interrupted.is_set():
+            draw(vis, arms, trajectories, parts)
+        while not _interrupted.wait(0.25):
+            pass
     except KeyboardInterrupt:
         pass
     finally:

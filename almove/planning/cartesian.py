@@ -528,7 +528,7 @@ def plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slice
     if slowed and stretch > 1.0 + 1e-6:
         j, t, _, _, quantity = worst  # the constraint that binds in the motion as planned
         than = "the time asked" if by_clause else "the time at the reference tool speed"
-        notes.append(f"slowed to {total:.3f} s, {stretch:.3f}x {than}, to keep joint {j + 1} within its "
+        notes.append(f"slowed to {path.duration:.3f} s, {stretch:.3f}x {than}, to keep joint {j + 1} within its "
                      f"{quantity} limit (near t = {t:.3f} s)")
     if path.via_misses:
         notes.append("passes " + ", ".join(f"via point {i + 1} within {m * 1000:.3g} mm"

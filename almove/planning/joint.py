@@ -24,7 +24,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..errors import LimitError, PlanningError
-from .plan import JointPieces, Motion, Profile, Segment
+from .plan import JointPieces, Motion, Profile, Segment, _derivative, polynomial_ranges
 from .profiles import lspb, piecewise, trapezoid
 from .profiles.polynomial import cubic, quintic
 from .profiles.via_velocities import continuous_acceleration, heuristic
@@ -63,7 +63,43 @@ def plan_joint_motion(req: JointMotionRequest) -> Motion:
         minimum = minimum_times(req.points, req.limits.bounded(req.cruise, req.blend))
     else:
         minimum = minimum_times(req.points, req.limits)
-    durations, fixed = _initial_durations(req, minimum)
+    durations, fixed, fastest = _initial_durations(req, minimum)
+    if fastest and req.segments > 1:
+        balanced = _balance(req, durations)
+        if req.duration.relation is Relation.GE and balanced.sum() < req.duration.value:
+            balanced = _scaled_to(req, balanced, req.duration.value)  # at least what was asked
+        try:
+            return _planned(req, balanced, fixed)
+        except LimitError as e:
+            if e.quantity != "position":
+                raise
+            # Times balanced for speed bent the path past a position limit: the proportional
+            # split may not.
+    if not (fixed and req.segments > 1):
+        return _planned(req, durations, fixed)
+    try:
+        return _planned(req, durations, fixed)
+    except LimitError as e:
+        if e.suggestion is None:
+            raise
+        # The split in proportion to the minimum times breaks a limit: the segment times of the
+        # minimum-time motion, scaled to the duration asked, may not (they fit for any duration
+        # at least as long as that motion).
+        pinned = np.array([np.nan if p is None else p for p in (req.pinned or [None] * req.segments)])
+        start = np.where(np.isnan(pinned), minimum, pinned)
+        try:
+            fastest = _fit(req, _balance(req, start), fixed=False).durations
+        except (LimitError, PlanningError):
+            raise e from None
+        asked = req.duration.value
+        if fastest.sum() > asked * (1 + 1e-12):
+            v = _Violation(e.joint, e.time, e.value, e.bound, e.quantity)
+            raise _limit_error(req, v, min(e.suggestion, _round_up_ms(float(fastest.sum())))) from None
+        return _planned(req, _scaled_to(req, fastest, asked), fixed)
+
+
+def _planned(req: JointMotionRequest, durations: np.ndarray, fixed: bool) -> Motion:
+    """The motion with these segment times, stretched to fit the limits as policy allows."""
     asked = float(durations.sum())
     built = _fit(req, durations, fixed)
     if req.duration.relation is Relation.LE and built.durations.sum() > req.duration.value * (1 + 1e-12):
@@ -79,7 +115,7 @@ def plan_joint_motion(req: JointMotionRequest) -> Motion:
         # Without a duration clause the motion simply takes its minimum time: nothing to report.
         notes = (f"stretched {stretch:.3f}x to stay within the joint limits",)
     return Motion(req.arm, req.line, req.space, req.profile, req.t0, total, tuple(built.segments),
-                  stretch=stretch, notes=notes, span=req.span)
+                  stretch=stretch, notes=notes, span=req.span, target=req.points[-1].copy())
 
 
 def _without_repeats(req: JointMotionRequest) -> JointMotionRequest:
@@ -162,8 +198,9 @@ def _pinned_error(req: JointMotionRequest, segment: int, v) -> LimitError:
 # --- durations -----------------------------------------------------------------------------
 
 
-def _initial_durations(req: JointMotionRequest, minimum: np.ndarray) -> tuple[np.ndarray, bool]:
-    """Segment durations before any stretch, and whether the total is fixed."""
+def _initial_durations(req: JointMotionRequest, minimum: np.ndarray) -> tuple[np.ndarray, bool, bool]:
+    """Segment durations before any stretch, whether the total is fixed, and whether the motion
+    is to take its minimum time (no clause, or one the minimum time already meets)."""
     pinned = np.array([np.nan if p is None else p for p in (req.pinned or [None] * req.segments)],
                       dtype=float)
     free = np.isnan(pinned)
@@ -171,11 +208,11 @@ def _initial_durations(req: JointMotionRequest, minimum: np.ndarray) -> tuple[np
     natural = float(durations.sum())
     relation, asked = req.duration.relation, req.duration.value
     if relation is None:
-        return durations, False
+        return durations, False, True
     if relation is Relation.LE and natural <= asked:
-        return durations, False  # the default speed is fast enough; it may still be stretched up to `asked`
+        return durations, False, True  # the default speed is fast enough; it may still be stretched up to `asked`
     if relation is Relation.GE and natural >= asked:
-        return durations, False
+        return durations, False, True
     pinned_total = float(np.nansum(pinned))
     budget = asked - pinned_total
     moving = free & (minimum > 0)
@@ -192,7 +229,57 @@ def _initial_durations(req: JointMotionRequest, minimum: np.ndarray) -> tuple[np
     else:  # nothing moves in the free segments: share the time equally
         count = max(int(free.sum()), 1)
         durations = np.where(free, budget / count, pinned)
-    return durations, relation in (Relation.EQ, Relation.LE)
+    return durations, relation in (Relation.EQ, Relation.LE), False
+
+
+BALANCE_ROUNDS = 40
+
+
+def _balance(req: JointMotionRequest, durations: np.ndarray) -> np.ndarray:
+    """Segment times toward the motion's minimum time: each free segment is scaled by what its
+    own peaks need, need_i = max over its joints of |qd| / vmax and sqrt(|qdd| / amax) (a
+    segment k times longer has rates 1/k and accelerations 1/k^2 as large), until every segment
+    has a limit it just meets. The via velocities change with the times, so this is repeated;
+    of the rounds, the one that is shortest once scaled uniformly to fit is kept, and scaled
+    (free segments only when some are pinned: then the stretch is left to _fit)."""
+    pinned = np.array([p is not None for p in (req.pinned or [None] * req.segments)])
+    if pinned.all():
+        return durations
+    best, best_total, best_worst = durations, math.inf, 1.0
+    floor = 0.01 * durations  # no segment is squeezed to nothing
+    for _ in range(BALANCE_ROUNDS):
+        try:
+            built = _build(req, durations)
+        except np.linalg.LinAlgError:
+            break
+        if built.infeasible is not None:
+            break
+        need = _segment_needs(req, built)
+        worst = float(need.max())
+        if worst <= 0:
+            break
+        total = float(np.where(pinned, durations, durations * worst).sum())
+        if total < best_total:
+            best, best_total, best_worst = durations, total, worst
+        moving = ~pinned & (need > 0)
+        if np.all(np.abs(need[moving] - 1.0) < 1e-3):
+            break
+        durations = np.where(moving, np.maximum(durations * np.clip(need, 0.25, 4.0), floor), durations)
+    if pinned.any():
+        return best
+    return best * best_worst  # every segment as fast as the one that binds allows
+
+
+def _segment_needs(req: JointMotionRequest, built: _Built) -> np.ndarray:
+    """Per segment, the factor its time must be scaled by so that its largest rate or
+    acceleration (relative to the limits) just meets its limit."""
+    flat = _Flat.of(built)
+    need = np.zeros(len(built.segments))
+    for order, bounds in ((1, req.limits.vmax), (2, req.limits.amax)):
+        peak, _ = flat.peaks(order)
+        ratio = peak / bounds[flat.joint]
+        np.maximum.at(need, flat.segment, ratio if order == 1 else np.sqrt(ratio))
+    return need
 
 
 def _stretch(req: JointMotionRequest, durations: np.ndarray, factor: float) -> np.ndarray:
@@ -206,8 +293,8 @@ def _stretch(req: JointMotionRequest, durations: np.ndarray, factor: float) -> n
 
 
 def _suggest_duration(req: JointMotionRequest, durations: np.ndarray) -> float:
-    """The shortest total duration that fits: stretch until it fits, then bisect between the
-    duration asked and that one (free segments scaled alike)."""
+    """The shortest total duration that fits, rounded up to the millisecond: stretch until it
+    fits, then bisect between the duration asked and that one (free segments scaled alike)."""
     def fits(total: float) -> bool:
         built = _build(req, _scaled_to(req, durations, total))
         return _excess(req, built)[0] <= 1.0 + LIMIT_RTOL
@@ -228,7 +315,10 @@ def _suggest_duration(req: JointMotionRequest, durations: np.ndarray) -> float:
             low = middle
         if high - low < 1e-6 * high:
             break
-    return high
+    suggestion = _round_up_ms(high)
+    while not fits(suggestion):  # the millisecond below the bisection's end may be just short
+        suggestion += 1e-3
+    return suggestion
 
 
 # --- limits --------------------------------------------------------------------------------
@@ -268,6 +358,40 @@ def _blend_for_cruise(req: JointMotionRequest, duration: float, start=None, end=
     return np.where(d > 0, speeds / blend_time, req.limits.amax)
 
 
+@dataclass(frozen=True)
+class _Flat:
+    """Every piece of every joint of a built motion, in one table: piece k is joint ``joint[k]``
+    of segment ``segment[k]``, from program time ``t0[k]`` for ``length[k]`` seconds."""
+
+    coeffs: np.ndarray  # (K, NCOEF)
+    length: np.ndarray
+    joint: np.ndarray
+    segment: np.ndarray
+    t0: np.ndarray
+
+    @staticmethod
+    def of(built: _Built) -> _Flat:
+        coeffs, length, joint, segment, t0 = [], [], [], [], []
+        for i, seg in enumerate(built.segments):
+            for j, pieces in enumerate(seg.joints):
+                ends = np.append(pieces.starts[1:], seg.duration)
+                coeffs.append(pieces.coeffs)
+                length.append(ends - pieces.starts)
+                t0.append(seg.t0 + pieces.starts)
+                joint.append(np.full(len(ends), j))
+                segment.append(np.full(len(ends), i))
+        return _Flat(*(np.concatenate(x) for x in (coeffs, length, joint, segment, t0)))
+
+    def peaks(self, order: int) -> tuple[np.ndarray, np.ndarray]:
+        """Per piece, the largest |derivative of this order| and the program time of it."""
+        c = self.coeffs
+        for _ in range(order):
+            c = _derivative(c)
+        low, high, t_low, t_high = polynomial_ranges(c, self.length)
+        upper = np.abs(high) >= np.abs(low)
+        return np.where(upper, np.abs(high), np.abs(low)), self.t0 + np.where(upper, t_high, t_low)
+
+
 def _excess(req: JointMotionRequest, built: _Built) -> tuple[float, _Violation | None]:
     """The factor by which time must stretch to bring every joint within its velocity and
     acceleration limits (1 if it already fits), and the worst violation."""
@@ -276,30 +400,40 @@ def _excess(req: JointMotionRequest, built: _Built) -> tuple[float, _Violation |
         accel = float((req.limits.amax if req.blend is None else req.blend)[e.joint])
         factor = max(e.factor, 1.0 + 1e-6)  # blends that do not fit never pass as fitting
         return factor, _Violation(e.joint, req.t0, accel * factor ** 2, accel, "acceleration")
-    factor, worst = 1.0, None
-    for seg in built.segments:
-        for j, pieces in enumerate(seg.joints):
-            for order, bound, name in ((1, req.limits.vmax[j], "velocity"), (2, req.limits.amax[j], "acceleration")):
-                peak, when = pieces.extreme(seg.duration, order)
-                ratio = peak / bound
-                need = ratio if order == 1 else math.sqrt(ratio)
-                if need > factor:
-                    factor = need
-                    worst = _Violation(j, seg.t0 + when, peak, bound, name)
-    return factor, worst
+    needs = _needs(req, _Flat.of(built))
+    worst = max(needs, key=lambda n: n[0])
+    factor, k, peak, when, bound, name, joint = worst
+    if factor <= 1.0:
+        return 1.0, None
+    return factor, _Violation(joint, when, peak, bound, name)
+
+
+def _needs(req: JointMotionRequest, flat: _Flat) -> list[tuple]:
+    """Per limit kind, (stretch factor, piece, peak, time, bound, kind, joint) of the piece that
+    needs the most: velocity scales as 1/stretch, acceleration as 1/stretch^2."""
+    out = []
+    for order, bounds, name in ((1, req.limits.vmax, "velocity"), (2, req.limits.amax, "acceleration")):
+        peak, when = flat.peaks(order)
+        bound = bounds[flat.joint]
+        need = peak / bound if order == 1 else np.sqrt(peak / bound)
+        k = int(np.argmax(need))
+        out.append((float(need[k]), k, float(peak[k]), float(when[k]), float(bound[k]), name, int(flat.joint[k])))
+    return out
 
 
 def _limit_error(req: JointMotionRequest, v: _Violation, suggestion: float) -> LimitError:
     unit = req.limits.units[v.joint]
     per = "/s" if v.quantity == "velocity" else "/s^2"
     relation = "=" if req.duration.relation is Relation.EQ else "<="
-    return LimitError(
+    error = LimitError(
         f"with duration {relation} {req.duration.value:.6g} s, joint {v.joint + 1} of {req.arm} would reach "
         f"{'an' if v.quantity[0] in 'aeiou' else 'a'} {v.quantity} of {v.value:.6g} {unit}{per} at t = {v.time:.6g} s, above its limit of "
         f"{v.bound:.6g} {unit}{per}", req.duration.span or req.span,
-        hint=f"allow more time: `with duration >= {_round_up_ms(suggestion):.3f}*seconds` "
+        hint=f"allow more time: `with duration >= {suggestion:.3f}*seconds` "
              "fits the limits", joint=v.joint, time=v.time, value=v.value, bound=v.bound,
         quantity=v.quantity)
+    error.suggestion = suggestion
+    return error
 
 
 def _round_up_ms(seconds: float) -> float:
@@ -310,35 +444,27 @@ def _round_up_ms(seconds: float) -> float:
 def _check_positions(req: JointMotionRequest, built: _Built) -> None:
     lim = req.limits
     span_q = np.maximum(1.0, np.abs(lim.qmax - lim.qmin))
-    for seg in built.segments:
-        for j, pieces in enumerate(seg.joints):
-            for piece in range(len(pieces.starts)):
-                low, high, t_low, t_high = _position_range(pieces, piece, seg.duration)
-                unit = lim.units[j]
-                if high > lim.qmax[j] + LIMIT_RTOL * span_q[j] or low < lim.qmin[j] - LIMIT_RTOL * span_q[j]:
-                    over = high > lim.qmax[j]
-                    value, when = (high, t_high) if over else (low, t_low)
-                    bound = lim.qmax[j] if over else lim.qmin[j]
-                    raise LimitError(
-                        f"joint {j + 1} of {req.arm} would reach {value:.6g} {unit} at t = {seg.t0 + when:.6g} s, "
-                        f"{'above its upper' if over else 'below its lower'} position limit {bound:.6g} {unit}",
-                        seg.span or req.span,
-                        hint="the path overshoots between its points; add a via point, or choose another "
-                             "profile (trapezoid moves stop at every point)",
-                        joint=j, time=seg.t0 + when, value=value, bound=bound, quantity="position")
-
-
-def _position_range(pieces: JointPieces, piece: int, duration: float) -> tuple[float, float, float, float]:
-    start = pieces.starts[piece]
-    end = pieces.starts[piece + 1] if piece + 1 < len(pieces.starts) else duration
-    c = pieces.coeffs[piece]
-    candidates = [0.0, end - start]
-    d = np.polynomial.Polynomial(c).deriv().trim()
-    if len(d.coef) > 1:
-        candidates += [float(r.real) for r in d.roots() if abs(r.imag) < 1e-12 and 0 < r.real < end - start]
-    values = [float(np.polynomial.polynomial.polyval(s, c)) for s in candidates]
-    lo, hi = int(np.argmin(values)), int(np.argmax(values))
-    return values[lo], values[hi], start + candidates[lo], start + candidates[hi]
+    flat = _Flat.of(built)
+    low, high, t_low, t_high = polynomial_ranges(flat.coeffs, flat.length)
+    j = flat.joint
+    above = high > lim.qmax[j] + LIMIT_RTOL * span_q[j]
+    below = low < lim.qmin[j] - LIMIT_RTOL * span_q[j]
+    bad = np.flatnonzero(above | below)
+    if not len(bad):
+        return
+    k = int(bad[0])
+    joint, over = int(j[k]), bool(above[k])
+    value, when = (high[k], t_high[k]) if over else (low[k], t_low[k])
+    when = float(flat.t0[k] + when)
+    bound = lim.qmax[joint] if over else lim.qmin[joint]
+    unit = lim.units[joint]
+    raise LimitError(
+        f"joint {joint + 1} of {req.arm} would reach {value:.6g} {unit} at t = {when:.6g} s, "
+        f"{'above its upper' if over else 'below its lower'} position limit {bound:.6g} {unit}",
+        built.segments[int(flat.segment[k])].span or req.span,
+        hint="the path overshoots between its points; add a via point, or choose another "
+             "profile (trapezoid moves stop at every point)",
+        joint=joint, time=when, value=float(value), bound=float(bound), quantity="position")
 
 
 # --- building the profile ------------------------------------------------------------------

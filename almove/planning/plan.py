@@ -11,7 +11,9 @@ operations per joint.
 from __future__ import annotations
 
 import enum
+import math
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -69,6 +71,78 @@ def _horner(coeffs: np.ndarray, s: np.ndarray) -> np.ndarray:
     return out
 
 
+def _horner_rows(coeffs: np.ndarray, degree: int, s: np.ndarray) -> np.ndarray:
+    """(dof, n): row j is sum_k coeffs[j, k] s^k for k <= degree. Joints are rows so that each
+    numpy loop runs along the samples."""
+    out = np.empty((len(coeffs), len(s)))
+    out[:] = coeffs[:, degree, None]
+    for k in range(degree - 1, -1, -1):
+        out *= s
+        out += coeffs[:, k, None]
+    return out
+
+
+def _degree(coeffs: np.ndarray) -> np.ndarray:
+    """The highest power with a non-zero coefficient, per row of (..., NCOEF) (0 for none)."""
+    nonzero = coeffs != 0
+    return np.where(nonzero.any(axis=-1), NCOEF - 1 - np.argmax(nonzero[..., ::-1], axis=-1), 0)
+
+
+def _taylor_shift(coeffs: np.ndarray, shift: np.ndarray) -> np.ndarray:
+    """Coefficients of p(s + shift) from those of p(s), for rows (..., NCOEF) and shifts (...):
+    c'_i = sum_{k >= i} binom(k, i) shift^(k - i) c_k."""
+    if not np.any(shift):
+        return coeffs.copy()
+    out = np.zeros_like(coeffs)
+    for i in range(NCOEF):
+        for k in range(i, NCOEF):
+            out[..., i] += math.comb(k, i) * shift ** (k - i) * coeffs[..., k]
+    return out
+
+
+def polynomial_ranges(coeffs: np.ndarray, lengths: np.ndarray) -> tuple[np.ndarray, ...]:
+    """(lowest, highest, where lowest, where highest) of each polynomial row (K, NCOEF) over
+    [0, lengths[k]], exactly: at an end or where the derivative vanishes. The derivative's roots
+    come in closed form up to degree 2 and as companion-matrix eigenvalues above, all rows of a
+    degree at once."""
+    K = len(coeffs)
+    slope = _derivative(coeffs)
+    degree = _degree(slope)
+    roots = np.full((K, DEGREE - 1), np.nan)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        linear = degree == 1
+        roots[linear, 0] = -slope[linear, 0] / slope[linear, 1]
+        quadratic = np.flatnonzero(degree == 2)
+        if len(quadratic):
+            c0, c1, c2 = slope[quadratic, 0], slope[quadratic, 1], slope[quadratic, 2]
+            # A discriminant below zero by rounding only still gives a candidate (its real part):
+            # evaluating p at an extra point can never overstate its range.
+            root = np.sqrt(np.maximum(c1 * c1 - 4 * c2 * c0, 0.0))
+            roots[quadratic, 0] = (-c1 + root) / (2 * c2)
+            roots[quadratic, 1] = (-c1 - root) / (2 * c2)
+        for d in np.unique(degree[degree > 2]):
+            rows = np.flatnonzero(degree == d)
+            c = slope[rows]
+            companion = np.zeros((len(rows), d, d))  # of the monic polynomial: its eigenvalues are the roots
+            companion[:, 1:, :-1] = np.eye(d - 1)
+            companion[:, :, -1] = -c[:, :d] / c[:, d:d + 1]
+            found = np.linalg.eigvals(companion)
+            real = np.abs(found.imag) <= 1e-7 * np.maximum(1.0, np.abs(found.real))
+            roots[rows, :d] = np.where(real, found.real, np.nan)
+    roots[~((roots > 0) & (roots < lengths[:, None]))] = np.nan
+    candidates = np.concatenate([np.zeros((K, 1)), lengths[:, None], roots], axis=1)
+    missing = np.isnan(candidates)
+    at = np.where(missing, 0.0, candidates)
+    values = np.broadcast_to(coeffs[:, DEGREE:], at.shape).copy()
+    for k in range(DEGREE - 1, -1, -1):
+        values *= at
+        values += coeffs[:, k:k + 1]
+    values[missing] = np.nan
+    low, high = np.nanargmin(values, axis=1), np.nanargmax(values, axis=1)
+    rows = np.arange(K)
+    return values[rows, low], values[rows, high], candidates[rows, low], candidates[rows, high]
+
+
 @dataclass(frozen=True, eq=False)
 class JointPieces:
     """One joint's piecewise polynomial over a segment: piece i starts at ``starts[i]`` [s]
@@ -104,28 +178,54 @@ class JointPieces:
         index = np.clip(np.searchsorted(self.starts, tau, side="right") - 1, 0, len(self.starts) - 1)
         return _horner(coeffs[index], tau - self.starts[index])
 
-    def extreme(self, duration: float, order: int) -> tuple[float, float]:
-        """(largest |derivative of this order|, the time it happens) over [0, duration]: at a
-        piece end or where the next derivative vanishes (exact, from polynomial roots)."""
-        best, when = -1.0, 0.0
-        ends = np.append(self.starts[1:], duration)
-        coeffs = self.coeffs
-        for _ in range(order):
-            coeffs = _derivative(coeffs)
-        slope = _derivative(coeffs)
-        for start, end, c, d in zip(self.starts, ends, coeffs, slope):
-            length = end - start
-            candidates = [0.0, length]
-            poly = np.polynomial.Polynomial(d)
-            if np.any(d != 0):
-                for r in poly.trim().roots() if len(poly.trim().coef) > 1 else ():
-                    if abs(r.imag) < 1e-12 and 0.0 < r.real < length:
-                        candidates.append(float(r.real))
-            for s in candidates:
-                value = abs(float(np.polynomial.polynomial.polyval(s, c)))
-                if value > best:
-                    best, when = value, start + s
-        return best, when
+
+@dataclass(frozen=True, eq=False)
+class PieceTable:
+    """A segment's joints on common breakpoints, for sampling: piece m covers
+    [starts[m], starts[m + 1]) of the segment's own time, and ``coeffs[order, m]`` (dof, NCOEF)
+    are the coefficients of q, qd and qdd there in powers of the time since starts[m];
+    ``degree[order, m]`` is the highest power any joint uses."""
+
+    starts: np.ndarray  # (M,)
+    coeffs: np.ndarray  # (3, M, dof, NCOEF)
+    degree: np.ndarray  # (3, M)
+
+    @staticmethod
+    def of(joints: tuple[JointPieces, ...]) -> PieceTable:
+        starts = np.unique(np.concatenate([p.starts for p in joints]))
+        rows, shifts = [], []
+        for p in joints:  # each joint's piece under each common piece, and how far into it
+            own = np.clip(np.searchsorted(p.starts, starts, side="right") - 1, 0, len(p.starts) - 1)
+            rows.append(p.coeffs[own])
+            shifts.append(starts - p.starts[own])
+        table = _taylor_shift(np.stack(rows, axis=1), np.stack(shifts, axis=1))
+        coeffs = np.stack([table, _derivative(table), _derivative(_derivative(table))])
+        degree = _degree(coeffs).max(axis=2)
+        return PieceTable(starts, coeffs, degree)
+
+    def fill(self, tau: np.ndarray, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> None:
+        """q, qd, qdd (len(tau), dof) at the sorted segment times tau, written in place."""
+        edges = np.concatenate([[0], np.searchsorted(tau, self.starts[1:], side="left"), [len(tau)]])
+        for m in range(len(self.starts)):
+            a, b = edges[m], edges[m + 1]
+            if a == b:
+                continue
+            s = tau[a:b] - self.starts[m]
+            for out, order in ((q, 0), (qd, 1), (qdd, 2)):
+                out[a:b] = _horner_rows(self.coeffs[order, m], self.degree[order, m], s).T
+
+
+def _sorted_evaluation(fill, t: np.ndarray, dof: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(q, qd, qdd) at times t in any order, from ``fill`` that needs them sorted."""
+    q, qd, qdd = (np.empty((len(t), dof)) for _ in range(3))
+    if len(t) > 1 and np.any(np.diff(t) < 0):
+        order = np.argsort(t, kind="stable")
+        sq, sqd, sqdd = (np.empty((len(t), dof)) for _ in range(3))
+        fill(t[order], sq, sqd, sqdd)
+        q[order], qd[order], qdd[order] = sq, sqd, sqdd
+    else:
+        fill(t, q, qd, qdd)
+    return q, qd, qdd
 
 
 class _Ends:
@@ -172,13 +272,44 @@ class Segment(_Ends):
     span: Span | None = None
     via: np.ndarray | None = None
 
+    @cached_property
+    def table(self) -> PieceTable:
+        return PieceTable.of(self.joints)
+
+    def _end(self, order: int, end: bool) -> np.ndarray:
+        """q (order 0) or qd (order 1) of every joint at the segment's start or end."""
+        out = np.empty(len(self.joints))
+        for j, p in enumerate(self.joints):
+            c = p.coeffs[-1] if end else p.coeffs[0]
+            for _ in range(order):
+                c = _derivative(c)
+            s = self.duration - p.starts[-1] if end else 0.0
+            out[j] = np.polynomial.polynomial.polyval(s, c)
+        return out
+
+    @property
+    def q0(self) -> np.ndarray:
+        return self._end(0, False)
+
+    @property
+    def q1(self) -> np.ndarray:
+        return self._end(0, True)
+
+    @property
+    def qd0(self) -> np.ndarray:
+        return self._end(1, False)
+
+    @property
+    def qd1(self) -> np.ndarray:
+        return self._end(1, True)
+
+    def fill(self, t: np.ndarray, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> None:
+        """q, qd, qdd at the sorted program times t (clipped to the segment), in place."""
+        self.table.fill(np.clip(t - self.t0, 0.0, self.duration), q, qd, qdd)
+
     def at(self, t) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(q, qd, qdd), each (len(t), dof), at program times t (clipped to the segment)."""
-        tau = np.clip(np.atleast_1d(np.asarray(t, dtype=float)) - self.t0, 0.0, self.duration)
-        q = np.stack([p.evaluate(tau, 0) for p in self.joints], axis=1)
-        qd = np.stack([p.evaluate(tau, 1) for p in self.joints], axis=1)
-        qdd = np.stack([p.evaluate(tau, 2) for p in self.joints], axis=1)
-        return q, qd, qdd
+        return _sorted_evaluation(self.fill, np.atleast_1d(np.asarray(t, dtype=float)), len(self.joints))
 
     def __repr__(self) -> str:
         return (f"Segment({self.arm}, {self.space.value}, {self.profile.value}, t0={self.t0:.6g} s, "
@@ -221,6 +352,9 @@ class SampledSegment(_Ends):
         qdd = self.qdd[i] + u * (self.qdd[i + 1] - self.qdd[i])
         return q, qd, qdd
 
+    def fill(self, t: np.ndarray, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> None:
+        q[:], qd[:], qdd[:] = self.at(t)
+
 
 @dataclass(frozen=True, eq=False)
 class Motion:
@@ -236,22 +370,34 @@ class Motion:
     stretch: float = 1.0  # how much longer than asked the motion was made to meet the limits
     notes: tuple[str, ...] = ()
     span: Span | None = None
+    target: np.ndarray | None = None  # where the motion ends, exactly (else its last segment's end)
 
     @property
     def t1(self) -> float:
         return self.t0 + self.duration
 
+    @property
+    def end(self) -> np.ndarray:
+        """Where the arm is when the motion ends: the target itself, not the polynomial's value
+        there rounded."""
+        return self.segments[-1].q1 if self.target is None else self.target
+
+    @property
+    def dof(self) -> int:
+        return len(self.segments[0].q0)
+
+    def fill(self, t: np.ndarray, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> None:
+        """q, qd, qdd at the sorted program times t within the motion, in place: a time where
+        one segment ends and the next begins belongs to the one that ends."""
+        ends = np.array([s.t1 for s in self.segments[:-1]])
+        edges = np.concatenate([[0], np.searchsorted(t, ends, side="right"), [len(t)]])
+        for segment, a, b in zip(self.segments, edges[:-1], edges[1:]):
+            if a < b:
+                segment.fill(t[a:b], q[a:b], qd[a:b], qdd[a:b])
+
     def at(self, t) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(q, qd, qdd) at program times t within the motion."""
-        t = np.atleast_1d(np.asarray(t, dtype=float))
-        ends = np.array([s.t1 for s in self.segments])
-        index = np.clip(np.searchsorted(ends, t, side="left"), 0, len(self.segments) - 1)
-        dof = len(self.segments[0].q0)
-        q, qd, qdd = (np.empty((len(t), dof)) for _ in range(3))
-        for i in np.unique(index):
-            mask = index == i
-            q[mask], qd[mask], qdd[mask] = self.segments[i].at(t[mask])
-        return q, qd, qdd
+        return _sorted_evaluation(self.fill, np.atleast_1d(np.asarray(t, dtype=float)), self.dof)
 
 
 @dataclass(frozen=True)

@@ -357,8 +357,13 @@ def test_with_duration_equals_gives_exactly_T_split_by_minimum_times(name, profi
     assert m.segments[0].t0 == T0 and (m.t0 + m.duration) == pytest.approx(T0 + T, rel=1e-12)
     for a, b in zip(m.segments[:-1], m.segments[1:]):
         assert b.t0 == pytest.approx(a.t1, rel=1e-12)
+    # split in proportion to the minimum times, or where that split breaks a limit, in
+    # proportion to the segment times of the fastest motion (LANGUAGE.md section 5, policy 3)
     minimum = minimum_times(points, lim)
-    np.testing.assert_allclose(durations / T, minimum / minimum.sum(), rtol=1e-9, atol=1e-12)
+    proportional = np.allclose(durations / T, minimum / minimum.sum(), rtol=1e-9, atol=1e-12)
+    if not proportional:
+        fastest = np.array([s.duration for s in plan(points, lim, profile, sync=sync).segments])
+        np.testing.assert_allclose(durations / T, fastest / fastest.sum(), rtol=1e-9, atol=1e-12)
 
 
 @cases()
@@ -377,12 +382,17 @@ def test_default_duration_is_the_minimum_times_stretched_alike(name, profile, sy
     m = plan(points, lim, profile, sync=sync)
     minimum = minimum_times(points, lim)
     durations = np.array([s.duration for s in m.segments])
-    if profile is Profile.TRAPEZOID:
+    if profile is Profile.TRAPEZOID:  # rest-to-rest segments: each one's minimum time
         assert m.stretch == 1.0
         np.testing.assert_allclose(durations, minimum, rtol=1e-12)
     else:
-        assert m.stretch >= 1.0
-        np.testing.assert_allclose(durations, m.stretch * minimum, rtol=1e-9)
+        # Never slower than the minimum times stretched alike until they fit (the profile's
+        # shape does not change under a uniform stretch: rates scale as 1/k, accelerations 1/k^2).
+        loose = limits(points.shape[1], 1e12, 1e12)
+        shape = plan(points, loose, profile, sync=sync, pinned=tuple(minimum))
+        _, qd, qdd = shape.at(grid(shape, 2000))
+        k = max(np.max(np.abs(qd) / lim.vmax), np.sqrt(np.max(np.abs(qdd) / lim.amax)))
+        assert m.duration <= max(k, 1.0) * minimum.sum() * (1 + 1e-3)
     assert m.duration == pytest.approx(durations.sum(), rel=1e-12)
     assert m.notes == ()  # no duration clause: the motion simply takes its minimum time
 
@@ -407,8 +417,12 @@ def test_pinned_where_duration_is_kept(name, profile, sync, data, c_pin, c_rest,
     durations = np.array([s.duration for s in m.segments])
     assert durations[k] == pytest.approx(pin, rel=1e-12)  # (lspb, 434, 353 cut segments by cumsum)
     others = np.delete(durations, k)
-    np.testing.assert_allclose(others / others.sum(), np.delete(minimum, k) / np.delete(minimum, k).sum(),
-                               rtol=1e-9, atol=1e-12)
+    natural = pin + np.delete(minimum, k).sum()
+    if spec.relation is Relation.GE and natural < spec.value:
+        # a duration to split: the other segments share it in proportion to their minimum times
+        # (the fastest motion, otherwise, balances them: test_minimum_time_*)
+        np.testing.assert_allclose(others / others.sum(), np.delete(minimum, k) / np.delete(minimum, k).sum(),
+                                   rtol=1e-9, atol=1e-12)
     if spec.relation is Relation.GE:
         assert m.duration >= spec.value * (1 - 1e-12)
 

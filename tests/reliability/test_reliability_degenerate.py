@@ -1,0 +1,155 @@
+"""Degenerate motions: moves to where the arm already is, repeated and coincident via points,
+half a turn of the tool about its own axis, paths through the PUMA 560's wrist singularity and
+hundreds of tiny moves. Every sample (t, q, qd, qdd, tool, hand of every arm) is finite, the
+time axis never runs backwards, and `almove run` exits 0 (programs/reliability/)."""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import almove
+from almove.cli import main
+
+PROGRAMS = Path(__file__).resolve().parents[2] / "programs" / "reliability"
+HOME = "0*deg, 45*deg, -180*deg, 0*deg, 45*deg, 0*deg"
+SIDE = "10*deg, 45*deg, -180*deg, 0*deg, 45*deg, 0*deg"
+RATES = [100.0, 7.3, 1000.0]
+
+
+def assert_finite(result: almove.interp.session.Result) -> None:
+    assert result.trajectories, "no trajectory was sampled"
+    for arm, trajectory in result.trajectories.items():
+        for name in ("t", "q", "qd", "qdd", "tool", "hand"):
+            values = getattr(trajectory, name)
+            assert np.all(np.isfinite(values)), f"{arm}.{name} has non-finite samples"
+        assert np.all(np.diff(trajectory.t) >= 0), f"{arm}: time runs backwards"
+
+
+def run_cli(path: Path) -> tuple[int, str]:
+    out, err = io.StringIO(), io.StringIO()
+    return main(["run", str(path), "--quiet"], stdout=out, stderr=err), err.getvalue()
+
+
+GOLDEN = sorted(PROGRAMS.glob("*.al"))
+
+
+def test_the_programs_exist():
+    assert {p.stem for p in GOLDEN} >= {"move_in_place", "coincident_via_points", "tool_turn_180",
+                                       "wrist_singularity", "tiny_moves"}
+    assert all(p.with_suffix(".golden").exists() for p in GOLDEN)
+
+
+@pytest.mark.parametrize("program", GOLDEN, ids=lambda p: p.stem)
+def test_program_samples_are_finite(program):
+    source = program.read_text(encoding="utf-8")
+    assert_finite(almove.Session().run(source, filename=str(program), rate=100.0))
+
+
+@pytest.mark.parametrize("program", GOLDEN, ids=lambda p: p.stem)
+def test_program_runs_from_the_command_line(program):
+    code, err = run_cli(program)
+    assert (code, err) == (0, "")
+
+
+CASES = {
+    "joint_move_to_the_current_joints": f"move barm to joints({HOME});",
+    "joint_move_in_place_with_a_duration": f"move barm to joints({HOME}) with duration = 1*seconds;",
+    "joint_move_in_place_in_zero_time": f"move barm to joints({HOME}) with duration = 0*seconds;",
+    "joint_move_to_here": "move barm to here;",
+    "joint_move_to_the_tool_point": "move barm to pos(barm);",
+    "line_to_here": "move barm to here linearly;",
+    "line_to_here_with_a_duration": "move barm to here linearly with duration = 1*seconds;",
+    "line_to_here_with_a_speed": "move barm to pos(barm) linearly with speed = 0.1*m/seconds;",
+    "repeated_joint_via_points": f"move barm to joints({SIDE}) via joints({HOME}), joints({HOME}), joints({SIDE}), joints({SIDE});",
+    "all_joint_path_points_coincide": f"move barm to joints({HOME}) via joints({HOME}), joints({HOME});",
+    "repeated_cartesian_via_points": "frame g; g <- barm + 5*cm*zhat; move barm to g via barm, g, g linearly;",
+    "repeated_cartesian_via_points_exact": "frame g; g <- barm + 5*cm*zhat; move barm to g via g, g linearly with profile = lspb_exact;",
+    "repeated_cartesian_via_points_cubic": "frame g; g <- barm + 5*cm*zhat; move barm to g via g, g linearly with profile = cubic;",
+    "turn_180_about_the_tool_axis_in_joint_space": "move barm to barm * trans(rot(zhat, 180*deg), nilvect);",
+    "turn_180_about_the_tool_axis_linearly": "move barm to barm * trans(rot(zhat, 180*deg), nilvect) linearly;",
+    "turn_180_with_a_duration": "move barm to frame(rot(zhat wrt barm, 180*deg) * orient(barm), pos(barm)) linearly with duration = 2*seconds;",
+    "wrist_joint_5_through_0": "move barm to joints(0*deg, 45*deg, -180*deg, 0*deg, -45*deg, 0*deg);",
+    "wrist_joint_5_through_0_via": "move barm to joints(0*deg, 45*deg, -180*deg, 30*deg, -45*deg, 0*deg) via joints(0*deg, 45*deg, -180*deg, 15*deg, 0*deg, 0*deg);",
+    "wrist_joint_5_onto_0_then_a_line": "move barm to joints(0*deg, 45*deg, -180*deg, 30*deg, 0*deg, 0*deg); move barm to barm + 2*cm*xhat linearly;",
+    "tiny_joint_move": "move barm to joints(1e-12*deg, 45*deg, -180*deg, 0*deg, 45*deg, 0*deg);",
+    "tiny_joint_move_trapezoid": "move barm to joints(1e-12*deg, 45*deg, -180*deg, 0*deg, 45*deg, 0*deg) with profile = trapezoid;",
+    "tiny_line": "move barm to here + 1e-9*m*zhat linearly;",
+    "stopped_at_the_first_sample": f"move barm to joints({SIDE}) on true do stop;",
+    "hand_to_where_it_is": "open bhand to 0*cm;",
+}
+
+
+@pytest.mark.parametrize("name, rate", [(name, rate) for name in sorted(CASES) for rate in RATES
+                                        if rate < 1000 or "linearly" not in CASES[name]])
+def test_degenerate_motion_samples_are_finite(name, rate):
+    """Cartesian cases at 100 and 7.3 samples per second only: at 1000 they take a minute."""
+    assert_finite(almove.Session().run(CASES[name], rate=rate))
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_degenerate_motion_runs_from_the_command_line(tmp_path, name):
+    path = tmp_path / "prog.al"
+    path.write_text(CASES[name])
+    assert run_cli(path) == (0, "")
+
+
+def test_three_hundred_tiny_moves():
+    lines = [f"move barm to joints({k * 0.0005}*deg, 45*deg, -180*deg, 0*deg, 45*deg, {-k * 0.0005}*deg);"
+             for k in range(1, 301)]
+    result = almove.Session().run("\n".join(lines), rate=100.0)
+    assert len(result.plan.motions) == 300
+    assert_finite(result)
+    assert result.trajectories["barm"].q[-1, 0] == pytest.approx(np.radians(0.15))
+
+
+@pytest.mark.parametrize("profile", ["spline", "cubic", "quintic", "lspb", "lspb_exact", "trapezoid"])
+def test_coincident_via_points_with_each_profile(profile):
+    source = (f"move barm to joints({SIDE}) via joints({HOME}), joints({SIDE}), joints({SIDE}) "
+              f"with profile = {profile};\nmove barm to joints({HOME}) with profile = {profile};")
+    assert_finite(almove.Session().run(source, rate=100.0))
+
+
+# -- defects ---------------------------------------------------------------------------------
+
+@pytest.mark.xfail(strict=True, raises=almove.ExecutionError, reason=(
+    "a Cartesian move to where the tool is fails with 'this statement could not be computed "
+    "(ZeroDivisionError: float division by zero)' unless it is the program's first motion (after a "
+    "pause, an in-place move, a joint move, ...), and whenever a via point repeats the start"))
+@pytest.mark.parametrize("source", [
+    "pause 1*seconds; move barm to here linearly;",
+    "move barm to here; move barm to here linearly;",
+    f"move barm to joints({SIDE}); move barm to here linearly;",
+    "move barm to here via here linearly;",
+    "move barm to here via here, here linearly with profile = lspb_exact;",
+])
+def test_line_to_where_the_tool_is_after_standing_still(source):
+    assert_finite(almove.Session().run(source, rate=100.0))
+
+
+@pytest.mark.xfail(strict=True, raises=almove.ExecutionError, reason=(
+    "`move barm to here linearly with duration = 0*seconds` is a LimitError ('the tool has no "
+    "time to move') although the tool does not move (docs/motion.md: a zero duration is an error "
+    "for a path that moves; a move to where the tool already is takes no time)"))
+def test_line_in_place_in_zero_time():
+    almove.Session().run("move barm to here linearly with duration = 0*seconds;")
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "the summary of an in-place line at t = 0 reads 'slowed to 0.000 s, 5878623115187611.000x "
+    "the time at the reference tool speed, to keep joint 4 within its acceleration limit'"))
+def test_line_in_place_summary_has_no_slowdown_note():
+    lines: list[str] = []
+    almove.Session(report=lines.append).run("move barm to here linearly;")
+    assert lines and "slowed" not in "".join(lines)
+
+
+@pytest.mark.xfail(strict=True, raises=almove.ExecutionError, reason=(
+    "a Cartesian via point with `where duration = 0*seconds` yields NaN samples, reported as "
+    "CartesianUnreachable 'at [nan, nan, nan] m'"))
+def test_cartesian_via_point_in_zero_time():
+    source = "frame g; g <- barm + 5*cm*zhat; move barm to g + 5*cm*zhat via g where duration = 0*seconds linearly;"
+    assert_finite(almove.Session().run(source))
