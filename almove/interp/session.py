@@ -16,7 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import AlmoveError, ExecutionError
+from ..errors import AlmoveError, ArithmeticFault, ExecutionError, ParseError
+from ..lang import ast
 from ..lang.checker import Checker
 from ..lang.parser import parse
 from ..execution.trajectory import Trajectory
@@ -94,9 +95,19 @@ class Session:
         The session's declarations are not changed."""
         self._checker.base_dir = _program_dir(filename)
         try:
-            return self._checker.check(parse(source), commit=False)
+            return self._static(lambda: self._checker.check(parse(source), commit=False))
         except AlmoveError as e:
             raise _located(e, source, filename, "") from None
+
+    def _static(self, work: Callable[[], ast.Program]) -> ast.Program:
+        """Parse and check on the deep stack (see :func:`_on_deep_stack`)."""
+        checked: list[ast.Program] = []
+        try:
+            _on_deep_stack(lambda: checked.append(work()))
+        except RecursionError:
+            raise ParseError(f"the program nests statements or expressions more than about "
+                             f"{RECURSION_LIMIT // 10:,} deep", hint="split it into procedures") from None
+        return checked[0]
 
     def plan(self, source: str, filename: str = "<string>") -> Plan:
         """Run ``source`` planning its motions without sampling them (``almove plan``)."""
@@ -116,13 +127,19 @@ class Session:
         self._output = []
         self._checker.base_dir = _program_dir(filename)
         try:
-            _on_deep_stack(lambda: self._interpreter.run(self._checker.check(parse(source))), interp.cancel)
+            program = self._static(lambda: self._checker.check(parse(source)))
+            _on_deep_stack(lambda: interp.run(program), interp.cancel)
         except AlmoveError as e:
             raise _located(e, source, filename, "".join(self._output)) from None
         except RecursionError:
             error = ExecutionError(f"statements, expressions or procedure calls nest more than "
-                                   f"about {RECURSION_LIMIT // 10:,} deep",
+                                   f"about {RECURSION_LIMIT // 10:,} deep", interp.current,
                                    hint="does a recursion never end?")
+            raise _located(error, source, filename, "".join(self._output)) from None
+        except FloatingPointError as e:
+            # numpy overflowed (or divided by zero) where no check foresaw it: an error, not a warning.
+            error = ArithmeticFault(f"a number in this statement is out of range ({e})", interp.current,
+                                    hint="are its values finite and within reason?")
             raise _located(error, source, filename, "".join(self._output)) from None
         except (ArithmeticError, ValueError, np.linalg.LinAlgError) as e:
             # A numerical failure almove did not foresee: reported where it happened, not as a traceback.
@@ -148,7 +165,9 @@ def _on_deep_stack(work: Callable[[], None], cancel: Callable[[], None] | None =
 
     def target() -> None:
         try:
-            work()
+            # A float that overflows or a 0/0 raises FloatingPointError: an error, never a warning.
+            with np.errstate(over="raise", divide="raise", invalid="raise"):
+                work()
         except BaseException as e:  # re-raised in the calling thread
             outcome.append(e)
 

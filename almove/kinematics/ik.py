@@ -94,13 +94,19 @@ class InverseKinematics:
         previous = np.asarray(start, dtype=float)
         if self.model.closed_form == "puma":
             every = puma_solutions(self.model, rots, positions)  # all branches, all poses at once
-            for i in range(len(positions)):
+            i = 0
+            while i < len(positions):
                 best = _nearest_valid(self.model, every[i], previous)
                 if best is None:
                     error = self._failure(rots[i], positions[i], previous, "the target is out of reach")
                     error.index = i
                     raise error
-                out[i] = previous = best
+                # Along the path the same branch usually stays the nearest: follow it as far as
+                # it provably does, all those samples at once, then choose again.
+                branch = _branch_of(self.model, every[i], best)
+                count = _follow(self.model, every[i:i + TRACK_WINDOW], branch, best, out[i:])
+                previous = out[i + count - 1]
+                i += count
             return out
         for i in range(len(positions)):
             try:
@@ -152,6 +158,51 @@ class InverseKinematics:
     def _failure(self, rot, pos, q, reason: str, err: tuple[float, float] | None = None) -> IKError:
         err = err if err is not None else residual(self.kin, q, rot, pos)
         return IKError.for_target(self.model.name, pos, err, reason)
+
+
+TRACK_WINDOW = 512  # samples followed on one branch at a time
+
+
+def _wrap_many(q: np.ndarray, near: np.ndarray, model: ArmModel) -> tuple[np.ndarray, np.ndarray]:
+    """wrap_into_limits for arrays (..., dof) at once: (the wrapped values, whether each row
+    could be brought inside the limits and is finite)."""
+    slack = 1e-9 * np.maximum(1.0, model.qmax - model.qmin)
+    lo, hi = model.qmin - slack, model.qmax + slack
+    revolute = np.array([kind is JointType.REVOLUTE for kind in model.joint_types])
+    with np.errstate(invalid="ignore"):
+        k_lo, k_hi = np.ceil((lo - q) / TWO_PI), np.floor((hi - q) / TWO_PI)
+        k = np.clip(np.round((near - q) / TWO_PI), k_lo, k_hi)
+        wrapped = np.where(revolute, q + TWO_PI * k, q)
+        inside = np.where(revolute, k_lo <= k_hi, (lo <= q) & (q <= hi))
+    return wrapped, np.all(inside & np.isfinite(q), axis=-1)
+
+
+def _branch_of(model: ArmModel, candidates: np.ndarray, chosen: np.ndarray) -> int:
+    """Which candidate (branch) ``chosen`` came from."""
+    wrapped, valid = _wrap_many(candidates, chosen[None, :], model)
+    return int(np.argmin(np.where(valid, np.sum((wrapped - chosen) ** 2, axis=-1), np.inf)))
+
+
+def _follow(model: ArmModel, every: np.ndarray, branch: int, first: np.ndarray, out: np.ndarray) -> int:
+    """Write into ``out`` the samples (from the first, which is ``first``) for which following
+    ``branch`` gives what choosing the nearest valid solution one sample after another would:
+    each sample's branch value, wrapped near the one before, is the nearest valid candidate.
+    Returns how many (at least one)."""
+    path = every[:, branch]
+    # The branch's values made continuous, starting from ``first`` (a whole-turn shift of it).
+    run = np.where(np.isfinite(path), path, 0.0)
+    run = np.unwrap(run, axis=0) + (first - run[0])
+    out[0] = first
+    if len(path) == 1:
+        return 1
+    previous = run[:-1]
+    wrapped, valid = _wrap_many(every[1:], previous[:, None, :], model)
+    distance = np.where(valid, np.sum((wrapped - previous[:, None, :]) ** 2, axis=-1), np.inf)
+    nearest = np.argmin(distance, axis=1)
+    good = (nearest == branch) & valid[:, branch] & np.all(np.abs(wrapped[:, branch] - run[1:]) <= 1e-12, axis=1)
+    count = 1 + (int(np.argmin(good)) if not good.all() else len(good))
+    out[1:count] = wrapped[:count - 1, branch]
+    return count
 
 
 def _nearest_valid(model: ArmModel, candidates: np.ndarray, near: np.ndarray) -> np.ndarray | None:
@@ -208,7 +259,7 @@ def puma_solutions(model: ArmModel, rots: np.ndarray, positions: np.ndarray) -> 
                 b_ = a3 * s3 + d4 * c3
                 q2 = np.arctan2(v, u) - np.arctan2(b_, a_)
                 r03 = _puma_r03(q1, q2, q3)
-                r36 = np.einsum("nji,njk->nik", r03, rots)
+                r36 = np.matmul(r03.transpose(0, 2, 1), rots)  # R03^T R
                 for i_wr, (q4, q5, q6) in enumerate(_zyz_minus(r36)):
                     index = 4 * i_sh + 2 * i_el + i_wr
                     q = np.stack([q1, q2, q3, q4, q5, q6], axis=1)

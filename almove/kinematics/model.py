@@ -156,20 +156,25 @@ class Kinematics:
         return self._chain_cache
 
     @staticmethod
-    def _chain_poses(qs: np.ndarray, chain) -> tuple[np.ndarray, np.ndarray]:
+    def _chain_poses(qs: np.ndarray, chain, joints: bool = False):
         """(rotations N x 3 x 3, positions N x 3) of the tool for each row of qs: each joint's
         fixed placement (one matrix product for all rows), then its motion about (or along) one
-        axis, which only mixes two columns of the rotation (or moves the position along one)."""
+        axis, which only mixes two columns of the rotation (or moves the position along one).
+        With ``joints``, also each joint's axis and origin (dof x N x 3 each, base axes)."""
         steps, tool = chain
         n = len(qs)
         rot = np.broadcast_to(np.eye(3), (n, 3, 3)).copy()
         pos = np.zeros((n, 3))
+        axes, origins = [], []
         def times(m: np.ndarray) -> np.ndarray:  # rot @ m for every row, as one matrix product
             return (rot.reshape(-1, 3) @ m).reshape((n, 3) + m.shape[1:])
 
         for j, (placement, axis, revolute) in enumerate(steps):
             pos = pos + times(placement[:3, 3:4])[..., 0]
             rot = times(placement[:3, :3])
+            if joints:
+                axes.append(rot[:, :, axis].copy())
+                origins.append(pos)
             if revolute:
                 c, s = np.cos(qs[:, j])[:, None], np.sin(qs[:, j])[:, None]
                 a, b = [(1, 2), (2, 0), (0, 1)][axis]
@@ -179,7 +184,27 @@ class Kinematics:
             else:
                 pos = pos + qs[:, j][:, None] * rot[:, :, axis]
         pos = pos + times(tool[:3, 3:4])[..., 0]
+        if joints:
+            return times(tool[:3, :3]), pos, np.array(axes), np.array(origins)
         return times(tool[:3, :3]), pos
+
+    def jacobians(self, qs: np.ndarray) -> np.ndarray:
+        """The tool's Jacobian (N x 6 x dof, as :meth:`jacobian`) for each row of ``qs``: for
+        a revolute joint about axis z through o, the column (z x (p - o), z); for a prismatic
+        joint along z, (z, 0)."""
+        qs = np.asarray(qs, dtype=float)
+        chain = self._chain()
+        if chain is None:
+            return np.array([self.jacobian(q) for q in qs]).reshape(len(qs), 6, -1)
+        _, tool, axes, origins = self._chain_poses(qs, chain, joints=True)
+        out = np.zeros((len(qs), 6, len(axes)))
+        for j, (_, _, revolute) in enumerate(chain[0]):
+            if revolute:
+                out[:, :3, j] = np.cross(axes[j], tool - origins[j])
+                out[:, 3:, j] = axes[j]
+            else:
+                out[:, :3, j] = axes[j]
+        return out
 
     def tool_poses(self, qs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Tool rotations (N x 3 x 3) and positions (N x 3) for each row of ``qs``."""

@@ -130,8 +130,8 @@ class CartesianPiece:
             return rots, x[:, :3], xd[:, :3], omega
         s = self.law.evaluate(tau)
         sd = self.law.evaluate(tau, 1)
-        rots = np.einsum("ij,njk->nik", self.start.rot, exp3_batch(np.outer(s, self.axis_angle)))
-        omega = np.einsum("ij,nj->ni", self.start.rot, np.outer(sd, self.axis_angle))
+        rots = np.matmul(self.start.rot, exp3_batch(np.outer(s, self.axis_angle)))
+        omega = np.outer(sd, self.start.rot @ self.axis_angle)
         if self.kind == "line":
             delta = self.end.pos - self.start.pos
             return rots, self.start.pos + np.outer(s, delta), np.outer(sd, delta), omega
@@ -299,10 +299,10 @@ def joint_samples(path: CartesianPath, times: np.ndarray, ik, kin, base, start_q
     rots, pos, vel, omega = path.evaluate(times)
     if offset is not None:
         # The path is a part's: the tool is at part * offset, moving with the part.
-        lever = np.einsum("nij,j->ni", rots, offset.pos)
+        lever = rots @ offset.pos
         pos, vel = pos + lever, vel + np.cross(omega, lever)
         rots = rots @ offset.rot
-    local_rots = np.einsum("ji,njk->nik", base.rot, rots)
+    local_rots = np.matmul(base.rot.T, rots)
     local_pos = (pos - base.pos) @ base.rot
     local_twist = np.hstack([vel @ base.rot, omega @ base.rot])
     if rmrc:
@@ -311,15 +311,24 @@ def joint_samples(path: CartesianPath, times: np.ndarray, ik, kin, base, start_q
         qd = np.gradient(q, times, axis=0, edge_order=2) if len(times) > 2 else np.zeros_like(q)
     else:
         q = _ik_path(path, times, ik, local_rots, local_pos, start_q, span, between)
-        qd = np.empty_like(q)
-        for i in range(len(q)):
-            jac = kin.jacobian(q[i])[task_rows]
-            qd[i] = np.linalg.lstsq(jac, local_twist[i][task_rows], rcond=None)[0]
+        qd = joint_rates(kin.jacobians(q)[:, task_rows], local_twist[:, task_rows])
     if len(times) > 2:
         qdd = np.gradient(qd, times, axis=0, edge_order=2)
     else:
         qdd = np.zeros_like(qd)
     return q, qd, qdd
+
+
+def joint_rates(jacobians: np.ndarray, twists: np.ndarray) -> np.ndarray:
+    """qd with J qd = twist at every sample (N x rows x dof, N x rows): solved all at once
+    where J is square and regular, least squares (the smallest qd) where it is not."""
+    n, rows, dof = jacobians.shape
+    if rows == dof:
+        try:
+            return np.linalg.solve(jacobians, twists[:, :, None])[:, :, 0]
+        except np.linalg.LinAlgError:
+            pass  # a sample exactly at a singularity: least squares for all
+    return np.array([np.linalg.lstsq(j, v, rcond=None)[0] for j, v in zip(jacobians, twists)]).reshape(n, dof)
 
 
 def _ik_path(path: CartesianPath, times, ik, rots, positions, start_q, span, between=None) -> np.ndarray:
@@ -520,7 +529,8 @@ def plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slice
         if factor > 1.0 + 1e-9:
             raise PlanningError("the Cartesian motion could not be slowed enough to keep the joints "
                                 "within their limits", req.span)
-    q, qd, qdd = (np.array([a[np.searchsorted(check, t)] for t in times]) for a in (q, qd, qdd))
+    at_samples = np.searchsorted(check, times)  # the samples among the checked times
+    q, qd, qdd = q[at_samples], qd[at_samples], qdd[at_samples]
     _joints_target(req, q[-1])
     total = float(durations.sum())
     notes = []

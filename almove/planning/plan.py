@@ -338,6 +338,8 @@ class SampledSegment(_Ends):
     def at(self, t) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), self.t0, self.t1)
         times = self.times
+        if len(t) == len(times) and np.array_equal(t, times):  # at the samples themselves
+            return self.q.copy(), self.qd.copy(), self.qdd.copy()
         if len(times) == 1:
             n = len(t)
             return np.tile(self.q[0], (n, 1)), np.tile(self.qd[0], (n, 1)), np.tile(self.qdd[0], (n, 1))
