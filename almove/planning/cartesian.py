@@ -28,7 +28,7 @@ duration), and start and goal reachable only in different solution branches
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pinocchio as pin
@@ -180,9 +180,21 @@ def time_law(profile: Profile, duration: float) -> JointPieces:
     return JointPieces.single(cubic(0.0, 1.0, 0.0, 0.0, duration))
 
 
-def line_piece(t0: float, duration: float, a: Pose, b: Pose, profile: Profile) -> CartesianPiece:
-    return CartesianPiece(t0, duration, "line", time_law(profile, duration), a, b,
-                          rotation_vector(a.rot.T @ b.rot))
+HALF_TURN_TOLERANCE = 1e-6  # [rad]: a turn this close to pi has two shortest ways
+
+
+def line_piece(t0: float, duration: float, a: Pose, b: Pose, profile: Profile,
+               other_way: bool = False) -> CartesianPiece:
+    """``other_way``: a half turn of the tool goes the other way round (about -axis)."""
+    turn = rotation_vector(a.rot.T @ b.rot)
+    if other_way and abs(np.linalg.norm(turn) - math.pi) < HALF_TURN_TOLERANCE:
+        turn = -turn
+    return CartesianPiece(t0, duration, "line", time_law(profile, duration), a, b, turn)
+
+
+def has_half_turn(poses) -> bool:
+    return any(abs(np.linalg.norm(rotation_vector(a.rot.T @ b.rot)) - math.pi) < HALF_TURN_TOLERANCE
+               for a, b in zip(poses[:-1], poses[1:]))
 
 
 def arc_piece(t0: float, duration: float, a: Pose, via: Pose, b: Pose, profile: Profile,
@@ -270,7 +282,7 @@ class CartesianPath:
 
 
 def build_path(poses: list[Pose], durations: np.ndarray, t0: float, profile: Profile, circular: bool,
-               span: Span | None, blend_scale: float = 1.0) -> CartesianPath:
+               span: Span | None, blend_scale: float = 1.0, other_way: bool = False) -> CartesianPath:
     """The Cartesian path through ``poses`` with the given segment times; ``blend_scale``
     scales the blend accelerations (so that slowing a path down in time slows its blends too)."""
     bounds = tuple(float(b) for b in t0 + np.cumsum(durations))
@@ -283,7 +295,7 @@ def build_path(poses: list[Pose], durations: np.ndarray, t0: float, profile: Pro
         return CartesianPath((piece,), t0, piece.duration, tuple(misses), tuple(poses), bounds)
     pieces, t = [], t0
     for a, b, d in zip(poses[:-1], poses[1:], durations):
-        pieces.append(line_piece(t, float(d), a, b, profile))  # stops at each via point
+        pieces.append(line_piece(t, float(d), a, b, profile, other_way))  # stops at each via point
         t += float(d)
     return CartesianPath(tuple(pieces), t0, float(durations.sum()), (), tuple(poses), bounds)
 
@@ -421,6 +433,7 @@ class CartesianRequest:
     point_names: tuple[str, ...] = ()  # "the start", "via point 1", ..., "the target"
     target_joints: np.ndarray | None = None  # a joints(...) target, to be reached as given
     tool_offset: Pose | None = None  # the path is a part's: the tool is at part * tool_offset
+    other_way: bool = False  # half turns of the tool the other way round
 
     def between(self, segment: int) -> str:
         names = self.point_names or tuple(f"path point {i}" for i in range(len(self.poses)))
@@ -436,6 +449,23 @@ CHECK_SAMPLES = 256  # at least this many samples per motion are checked against
 
 
 def plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slice):
+    """Plan and sample a Cartesian motion: (Motion, sample times). A straight-line half turn
+    of the tool can go either way round; the way the rotation's logarithm gives is tried first,
+    and if the arm cannot follow it (a limit, a branch switch, out of reach), the other."""
+    from ..errors import AlmoveError
+
+    try:
+        return _plan_cartesian_motion(req, ik, kin, base, task_rows)
+    except AlmoveError as first:
+        if req.circular or not has_half_turn(req.poses):
+            raise
+        try:
+            return _plan_cartesian_motion(replace(req, other_way=True), ik, kin, base, task_rows)
+        except AlmoveError:
+            raise first from None
+
+
+def _plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slice):
     """Plan and sample a Cartesian motion: (Motion, sample times). Raises LimitError for a
     fixed duration that breaks a joint limit, CartesianUnreachable, BranchSwitch."""
     from ..errors import LimitError, PlanningError
@@ -496,7 +526,7 @@ def plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slice
     if req.speed is not None and not fixed:
         # Blends and pseudo via points make the top speed differ from the segment speeds:
         # scale time (uniformly, so that speeds scale exactly) until the top speed is v.
-        path = build_path(poses, durations, req.t0, req.profile, circular, req.span)
+        path = build_path(poses, durations, req.t0, req.profile, circular, req.span, other_way=req.other_way)
         _, _, velocity, _ = path.evaluate(np.linspace(req.t0, req.t0 + path.duration, 1025))
         top = float(np.max(np.linalg.norm(velocity, axis=1)))
         if top > 0:
@@ -507,7 +537,7 @@ def plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slice
     slowed = False
     for _ in range(10):
         path = build_path(poses, durations, req.t0, req.profile, circular, req.span,
-                          blend_scale=(blend_reference / float(durations.sum())) ** 2)
+                          blend_scale=(blend_reference / float(durations.sum())) ** 2, other_way=req.other_way)
         times = sample_times(req.t0, path.duration, req.rate)
         # The limits are checked on the samples and, for short motions, on a finer grid too
         # (not for RMRC, whose integration steps are the samples).
