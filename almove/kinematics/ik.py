@@ -108,13 +108,68 @@ class InverseKinematics:
                 previous = out[i + count - 1]
                 i += count
             return out
-        for i in range(len(positions)):
+        return self._numeric_path(rots, positions, previous, out)
+
+    def _numeric_path(self, rots: np.ndarray, positions: np.ndarray, start: np.ndarray,
+                      out: np.ndarray) -> np.ndarray:
+        """Damped least squares along a path: every KNOT_STRIDE-th sample from the solution
+        before it, one after another; the samples between from the knots' interpolation by
+        Newton steps on all of them at once (vectorised forward kinematics and Jacobians). A
+        sample whose batch solution does not converge, leaves the limits or jumps is solved on
+        its own from the one before it."""
+        n = len(positions)
+        knots = np.unique(np.append(np.arange(0, n, KNOT_STRIDE), n - 1))
+        previous, last = start, 0
+        for k in knots:
             try:
-                out[i] = previous = self._numeric(rots[i], positions[i], previous)
-            except IKError as error:
-                error.index = i
-                raise
+                out[k] = self._numeric(rots[k], positions[k], previous)
+            except IKError:
+                for i in range(last + 1 if k else 0, k + 1):  # the first sample since the last knot that fails
+                    out[i] = self._sample(rots, positions, i, out[i - 1] if i else start)
+            previous, last = out[k], k
+        guess = np.array([np.interp(np.arange(n), knots, out[knots, j]) for j in range(self.model.dof)]).T
+        q, converged = self._newton(rots, positions, guess)
+        step_limit = np.max(np.abs(np.diff(out[knots], axis=0)), initial=0.0) + 1e-3
+        good = converged & np.all(np.abs(q - guess) <= step_limit, axis=1) & np.all(self.model.within_limits(q), axis=1)
+        good[knots] = False  # already solved
+        out[good] = q[good]
+        for i in np.flatnonzero(~good):
+            if i not in knots or i == 0:
+                out[i] = self._sample(rots, positions, i, out[i - 1] if i else start)
         return out
+
+    def _sample(self, rots, positions, i: int, near: np.ndarray) -> np.ndarray:
+        try:
+            return self._numeric(rots[i], positions[i], near)
+        except IKError as error:
+            error.index = int(i)
+            raise
+
+    def _newton(self, rots: np.ndarray, positions: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Newton steps q += J^+ e for all rows at once, e the pose error in base axes
+        (position, and the rotation vector from the tool's orientation to the target's);
+        (q, which rows converged)."""
+        rows = self.model.task_space.rows
+        q = q.copy()
+        converged = np.zeros(len(q), bool)
+        for _ in range(NEWTON_STEPS):
+            r, p = self.kin.tool_poses(q)
+            error = np.hstack([positions - p, rotation_vectors(rots @ r.transpose(0, 2, 1))])[:, rows]
+            size = np.linalg.norm(error, axis=1)
+            converged = size < 1e-12
+            if converged.all():
+                break
+            jac = self.kin.jacobians(q)[:, rows]
+            damped = jac @ jac.transpose(0, 2, 1) + (self.damping ** 2) * np.eye(jac.shape[1])
+            q += (jac.transpose(0, 2, 1) @ np.linalg.solve(damped, error[:, :, None]))[:, :, 0]
+        r, p = self.kin.tool_poses(q)
+        position_error = np.linalg.norm(positions - p, axis=1)
+        angle_error = np.linalg.norm(rotation_vectors(rots @ r.transpose(0, 2, 1)), axis=1)
+        if self.model.task_space is not TaskSpace.POSE:
+            angle_error = np.zeros(len(q))
+        if self.model.task_space is TaskSpace.PLANAR:
+            position_error = np.linalg.norm((positions - p)[:, :2], axis=1)
+        return q, (position_error <= POSITION_TOLERANCE) & (angle_error <= ORIENTATION_TOLERANCE)
 
     # -- damped least squares on Pinocchio
     def _numeric(self, rot: np.ndarray, pos: np.ndarray, near: np.ndarray) -> np.ndarray:
@@ -161,6 +216,22 @@ class InverseKinematics:
 
 
 TRACK_WINDOW = 512  # samples followed on one branch at a time
+KNOT_STRIDE = 25  # numeric IK along a path: samples solved one after another, the rest in batches
+NEWTON_STEPS = 6
+
+
+def rotation_vectors(rots: np.ndarray) -> np.ndarray:
+    """log3 of each rotation (N x 3 x 3 -> N x 3), for angles below pi: theta / (2 sin theta)
+    times the vector of R - R^T (1/2 of it near 0). Angles near pi are NaN (the caller's rows
+    then do not converge and are solved another way)."""
+    vee = np.stack([rots[:, 2, 1] - rots[:, 1, 2], rots[:, 0, 2] - rots[:, 2, 0],
+                    rots[:, 1, 0] - rots[:, 0, 1]], axis=1)
+    cos = np.clip((np.trace(rots, axis1=1, axis2=2) - 1.0) / 2.0, -1.0, 1.0)
+    theta = np.arccos(cos)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        scale = np.where(theta < 1e-6, 0.5 + theta ** 2 / 12.0, theta / (2.0 * np.sin(theta)))
+    scale = np.where(theta > math.pi - 1e-3, np.nan, scale)
+    return vee * scale[:, None]
 
 
 def _wrap_many(q: np.ndarray, near: np.ndarray, model: ArmModel) -> tuple[np.ndarray, np.ndarray]:

@@ -1,0 +1,61 @@
+<?xml version="1.0"?>
+<!-- A six-joint arm with the UR5's standard Denavit-Hartenberg parameters, written as a URDF
+     (each joint turns about z of the frame the link before it leaves): the benchmark's arm
+     for inverse kinematics without a closed form. -->
+<robot name="ur5_dh">
+  <link name="base_link"/>
+  <link name="link1"/>
+  <link name="link2"/>
+  <link name="link3"/>
+  <link name="link4"/>
+  <link name="link5"/>
+  <link name="link6"/>
+  <link name="tool0"/>
+  <joint name="shoulder_pan" type="revolute">
+    <parent link="base_link"/>
+    <child link="link1"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-6.283185307179586" upper="6.283185307179586" velocity="3.15" effort="150"/>
+  </joint>
+  <joint name="shoulder_lift" type="revolute">
+    <parent link="link1"/>
+    <child link="link2"/>
+    <origin xyz="0 0 0.089459" rpy="1.5707963267948966 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-6.283185307179586" upper="6.283185307179586" velocity="3.15" effort="150"/>
+  </joint>
+  <joint name="elbow" type="revolute">
+    <parent link="link2"/>
+    <child link="link3"/>
+    <origin xyz="-0.425 0 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-6.283185307179586" upper="6.283185307179586" velocity="3.15" effort="150"/>
+  </joint>
+  <joint name="wrist_1" type="revolute">
+    <parent link="link3"/>
+    <child link="link4"/>
+    <origin xyz="-0.39225 0 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-6.283185307179586" upper="6.283185307179586" velocity="3.15" effort="150"/>
+  </joint>
+  <joint name="wrist_2" type="revolute">
+    <parent link="link4"/>
+    <child link="link5"/>
+    <origin xyz="0 0 0.10915" rpy="1.5707963267948966 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-6.283185307179586" upper="6.283185307179586" velocity="3.15" effort="150"/>
+  </joint>
+  <joint name="wrist_3" type="revolute">
+    <parent link="link5"/>
+    <child link="link6"/>
+    <origin xyz="0 0 0.09465" rpy="-1.5707963267948966 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-6.283185307179586" upper="6.283185307179586" velocity="3.15" effort="150"/>
+  </joint>
+  <joint name="tool_joint" type="fixed">
+    <parent link="link6"/>
+    <child link="tool0"/>
+    <origin xyz="0 0 0.0823" rpy="0 0 0"/>
+  </joint>
+</robot>
