@@ -29,6 +29,11 @@ def _positive_rate(text: str) -> float:
     if not math.isfinite(rate) or rate <= 0:
         raise argparse.ArgumentTypeError(f"the rate must be a positive number of samples per "
                                          f"second, not {text}")
+    from .interp.session import MAX_RATE
+
+    if rate > MAX_RATE:
+        raise argparse.ArgumentTypeError(f"the rate must be at most {MAX_RATE:,.0f} samples per second, "
+                                         f"not {text}")
     return rate
 
 

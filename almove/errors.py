@@ -128,6 +128,16 @@ class StepLimitError(ExecutionError):
     """The program executed more statements than ``max_steps`` allows."""
 
 
+class SampleLimitError(ExecutionError):
+    """A motion, pause or hand movement would take the run past the number of samples it can
+    record at the path-update rate."""
+
+    def __init__(self, message: str, span: Span | None = None, hint: str | None = None, *,
+                 samples: float = 0.0, limit: int = 0):
+        super().__init__(message, span, hint)
+        self.samples, self.limit = samples, limit
+
+
 class DeadlockError(ExecutionError):
     """A ``wait`` on an event that nothing can signal any more."""
 

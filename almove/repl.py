@@ -121,6 +121,9 @@ class Repl:
         if not path:
             self.stderr.write("usage: :save FILE\n")
             return
+        if "\0" in path:
+            self.stderr.write(f"cannot write '{_shown(path)}': a file name cannot contain a NUL byte\n")
+            return
         from .output.files import atomic_text
 
         try:
@@ -134,6 +137,9 @@ class Repl:
     def load(self, path: str) -> None:
         from .lang.parser import decode_source
 
+        if "\0" in path:
+            self.stderr.write(f"cannot read '{_shown(path)}': a file name cannot contain a NUL byte\n")
+            return
         try:
             data = Path(path).read_bytes()
         except OSError as e:
@@ -154,6 +160,11 @@ class Repl:
 
         names = set(KEYWORDS) | self.session._checker.globals.visible_names() | set(BUILTIN_MODELS)
         return sorted(n for n in names if n.startswith(text.lower()))
+
+
+def _shown(path: str) -> str:
+    """A file name as a message shows it: a NUL byte as \\0, not as itself."""
+    return path.replace("\0", "\\0")
 
 
 def run_repl(stdin: TextIO, stdout: TextIO, stderr: TextIO, *, max_steps: int,

@@ -1,30 +1,52 @@
 """almove beside its Python peers on the same work, in one run; prints a table of ratios.
 
-    python benchmarks/run.py            # peers from the `peers` extra: pip install '.[peers]'
+    python benchmarks/run.py            # the peers come from the `peers` extra: pip install '.[peers]'
 
-Each figure is the best of several repetitions in this process. What is measured:
-1. joint-space sampling: 10 via points, 6 joints (puma560), 1 kHz, limits checked, through
-   almove.Session().run(), against Robotics Toolbox's mstraj on the same segment times;
-2. a 1000-sample Cartesian line on the PUMA 560 with IK per sample, against rtb's ikine_a and
-   ikine_LM per sample;
-3. compile latency: a program of 200 move statements, planned without sampling (Session.plan);
-4. peak memory of a long run (tracemalloc), beside its duration.
+Each time is the best of a few repetitions in this process; almove is always driven through its
+public API, ``almove.Session().run(...)``, so parsing, checking and planning are included. What
+is measured (benchmarks/README.md says why each is set up this way):
+
+1. joint-space sampling: a program that moves a PUMA 560 through 10 via points and back, 20
+   times (500 s of motion at 1 kHz, limits checked), against Robotics Toolbox's ``mstraj`` on
+   the same segment times and sample count; one long quintic against ``jtraj``;
+2. Cartesian lines with IK at every sample: the PUMA 560 (closed form) against ``ikine_a`` and
+   ``ikine_LM``, and a six-joint arm read from a URDF (numeric IK) against a plain Pinocchio
+   damped-least-squares loop;
+3. minimum time through the 10 via points under 2 rad/s and 5 rad/s^2 against TOPP-RA;
+4. compile latency of a 200-statement program, and ``almove check`` of the tour (wall time of
+   the command);
+5. peak memory (tracemalloc) of a 10-minute program at 1 kHz, written as CSV, beside its time.
+
+Every almove result is checked sample by sample against the arm's limits
+(almove.execution.validate), outside the timing.
 """
 
 from __future__ import annotations
 
-import math
+import os
+import subprocess
+import sys
 import time
 import tracemalloc
+from pathlib import Path
 
 import numpy as np
 
 import almove
+from almove.execution.validate import models_of, validate
+from almove.output.csv import write_csv
 
-REPEATS = 3
+HERE = Path(__file__).resolve().parent
+RATE = 1000.0  # [Hz]
+HOME = np.radians([0, 45, -180, 0, 45, 0])
+VIAS = np.radians([[10, 50, -150, 10, 40, 10], [20, 60, -140, 20, 30, 20], [30, 40, -160, 0, 50, -10],
+                   [15, 55, -130, -20, 35, 30], [-10, 45, -170, 10, 60, 0], [0, 70, -150, 30, 20, -20],
+                   [25, 35, -120, -10, 45, 10], [-20, 50, -140, 0, 30, 40], [5, 65, -160, 20, 50, -30],
+                   [10, 45, -180, 0, 45, 0]])
 
 
-def best(fn, repeats: int = REPEATS) -> tuple[float, object]:
+def best(fn, repeats: int = 3):
+    """(the shortest of ``repeats`` wall times [s], the last result)."""
     times, value = [], None
     for _ in range(repeats):
         start = time.perf_counter()
@@ -33,91 +55,218 @@ def best(fn, repeats: int = REPEATS) -> tuple[float, object]:
     return min(times), value
 
 
-VIAS = np.radians([[10, 50, -150, 10, 40, 10], [20, 60, -140, 20, 30, 20], [30, 40, -160, 0, 50, -10],
-                   [15, 55, -130, -20, 35, 30], [-10, 45, -170, 10, 60, 0], [0, 70, -150, 30, 20, -20],
-                   [25, 35, -120, -10, 45, 10], [-20, 50, -140, 0, 30, 40], [5, 65, -160, 20, 50, -30],
-                   [10, 45, -180, 0, 45, 0]])
+def joints(q) -> str:
+    return f"joints({', '.join(f'{v:.9f}*rad' for v in q)})"
 
 
-def joint_program(repeat: int) -> str:
-    lines = []
-    for _ in range(repeat):
-        points = [f"joints({', '.join(f'{v:.6f}*rad' for v in q)})" for q in VIAS]
-        lines.append(f"move barm to {points[-1]} via {', '.join(points[:-1])} with duration = 20*seconds;")
-        lines.append("move barm to joints(0*deg, 45*deg, -180*deg, 0*deg, 45*deg, 0*deg) with duration = 5*seconds;")
-    return "\n".join(lines)
+def peer(name: str):
+    """The peer's module, or None when the `peers` extra is not installed."""
+    try:
+        return __import__(name)
+    except ImportError:
+        return None
+
+
+def checked(session: almove.Session, result) -> str:
+    violations = validate(result, models_of(session))
+    return "limits held" if not violations else f"{len(violations)} limit violations"
+
+
+# --- 1. joint-space sampling ------------------------------------------------------------------
+
+
+def through_vias(repeats: int, duration: float) -> str:
+    points = "\n".join(f"v{i} <- {joints(q)};" for i, q in enumerate(VIAS))
+    names = ", ".join(f"v{i}" for i in range(len(VIAS) - 1))
+    return (f"joints {', '.join(f'v{i}' for i in range(len(VIAS)))}, home;\n{points}\nhome <- {joints(HOME)};\n"
+            f"move barm to home;\nscalar i;\nfor i <- 1 step 1 until {repeats} do begin\n"
+            f"  move barm to v{len(VIAS) - 1} via {names} with duration = {duration}*seconds;\n"
+            f"  move barm to home with duration = 5*seconds;\nend;\n")
+
+
+def sampled(source: str, arm: str = "barm"):
+    """Run ``source``: (the session, its result, the arm's trajectory), every sample taken."""
+    session = almove.Session()
+    result = session.run(source, rate=RATE)
+    return session, result, result.trajectories[arm]  # q, qd and qdd of every sample
 
 
 def bench_joint_sampling(rows: list) -> None:
-    source = joint_program(5)
-    seconds, result = best(lambda: almove.Session().run(source, rate=1000.0), 2)
-    samples = len(result.trajectories["barm"].t) * 6
+    seconds, (session, result, trajectory) = best(lambda: sampled(through_vias(20, 20.0)))
+    samples = trajectory.q.size
     ours = samples / seconds
-    rows.append(("joint-space sampling, 1 kHz", f"{ours:.3g} joint-samples/s", *peer_mstraj(ours)))
+    label = f"joint-space sampling, 1 kHz ({len(trajectory.t):,} samples, {checked(session, result)})"
+    rtb = peer("roboticstoolbox")
+    if rtb is None:
+        rows.append((label, f"{ours:.3g} joint-samples/s", "mstraj: not installed", ""))
+        return
+    segments = [s for m in result.plan.motions for s in m.segments if s.duration > 0]
+    via = np.array([s.via for s in segments])
+    tsegment = [s.duration for s in segments]
+    peer_seconds, traj = best(lambda: rtb.mstraj(via, dt=1 / RATE, tacc=0.2, tsegment=tsegment, q0=HOME), 2)
+    theirs = traj.q.size / peer_seconds
+    vmax = session.arms["barm"].model.vmax
+    rates = np.abs(np.diff(traj.q, axis=0)) * RATE
+    over = float(np.max(rates / vmax)) - 1.0
+    miss = max(float(np.min(np.max(np.abs(traj.q - p), axis=1))) for p in via)
+    rows.append((label, f"{ours:.3g} joint-samples/s",
+                 f"mstraj {theirs:.3g} ({len(traj.q):,} samples; velocity {over:+.0%} of the limit, "
+                 f"via points missed by up to {miss:.3f} rad)", f"{ours / theirs:.1f}x"))
+
+    quintic = f"move barm to {joints(VIAS[0])} with profile = quintic with duration = 500*seconds;\n"
+    seconds, (session, result, trajectory) = best(lambda: sampled(quintic))
+    ours = trajectory.q.size / seconds
+    t = trajectory.t - trajectory.t[0]
+    start = result.plan.motions[0].segments[0].q0
+    peer_seconds, traj = best(lambda: rtb.jtraj(start, VIAS[0], t), 3)
+    theirs = traj.q.size / peer_seconds
+    rows.append((f"one quintic, 500 s at 1 kHz ({checked(session, result)})", f"{ours:.3g} joint-samples/s",
+                 f"jtraj {theirs:.3g}", f"{ours / theirs:.2f}x"))
 
 
-def peer_mstraj(ours: float):
-    try:
-        import roboticstoolbox as rtb
-    except ImportError:
-        return ("mstraj: not installed", "")
-    q0 = np.radians([0, 45, -180, 0, 45, 0])
-    via = np.vstack([VIAS])
-    seconds, traj = best(lambda: rtb.mstraj(via, dt=0.001, tacc=0.2, tsegment=[2.0] * 10, q0=q0), 3)
-    peer = traj.q.size / seconds
-    return (f"mstraj {peer:.3g} joint-samples/s", f"{ours / peer:.2f}x")
+# --- 2. Cartesian lines, IK per sample ---------------------------------------------------------
+
+
+def lines(arm: str, count: int) -> str:
+    """``count`` lines of 1000 samples at 1 kHz, 20 cm there and back."""
+    return (f"frame f; f <- {arm};\n" +
+            f"move {arm} to f + 20*cm*yhat linearly with duration = 0.999*seconds;\n"
+            f"move {arm} to f linearly with duration = 0.999*seconds;\n" * (count // 2))
 
 
 def bench_cartesian(rows: list) -> None:
-    source = ("frame f; f <- barm;\n"
-              "move barm to f + 20*cm*yhat linearly with duration = 0.999*seconds;\n")
-    seconds, result = best(lambda: almove.Session().run(source, rate=1000.0), 3)
-    samples = len(result.trajectories["barm"].t)
-    ours = samples / seconds
-    rows.append(("Cartesian line, IK per sample (puma560)", f"{ours:.3g} samples/s", *peer_ikine(ours)))
+    seconds, (session, result, trajectory) = best(lambda: sampled(lines("barm", 10)))
+    ours = len(trajectory.t) / seconds
+    label = f"Cartesian lines, IK per sample, puma560 ({checked(session, result)})"
+    rtb, sm = peer("roboticstoolbox"), peer("spatialmath")
+    if rtb is None or sm is None:
+        rows.append((label, f"{ours:.3g} samples/s", "ikine: not installed", ""))
+    else:
+        robot = rtb.models.DH.Puma560()
+        start = robot.fkine(HOME)
+        poses = [sm.SE3(0, 0.2 * s, 0) * start for s in np.linspace(0, 1, 1000)]
+        a_seconds, _ = best(lambda: [robot.ikine_a(p) for p in poses], 2)
+        lm_seconds, _ = best(lambda: [robot.ikine_LM(p, q0=HOME) for p in poses[:200]], 1)
+        ikine_a, ikine_lm = len(poses) / a_seconds, 200 / lm_seconds
+        rows.append((label, f"{ours:.3g} samples/s", f"ikine_a {ikine_a:.3g}, ikine_LM {ikine_lm:.3g}",
+                     f"{ours / ikine_a:.1f}x, {ours / ikine_lm:.0f}x"))
+
+    urdf = HERE / "ur5_dh.urdf"
+    source = (f'arm u = urdf("{urdf}", tip = "tool0") from joints(0*deg, -90*deg, 90*deg, -90*deg, '
+              f'-90*deg, 0*deg);\n' + lines("u", 10))
+    seconds, (session, result, trajectory) = best(lambda: sampled(source, "u"))
+    ours = len(trajectory.t) / seconds
+    theirs = plain_dls_loop(urdf, trajectory.q[0], session)
+    rows.append((f"Cartesian lines, numeric IK, URDF arm ({checked(session, result)})", f"{ours:.3g} samples/s",
+                 f"a Pinocchio DLS loop {theirs:.3g}", f"{ours / theirs:.1f}x"))
 
 
-def peer_ikine(ours: float):
-    try:
-        import roboticstoolbox as rtb
-        from spatialmath import SE3
-    except ImportError:
-        return ("ikine: not installed", "")
-    robot = rtb.models.DH.Puma560()
-    q = np.radians([0, 45, -180, 0, 45, 0])
-    start = robot.fkine(q)
-    poses = [SE3(0, 0.2 * s, 0) * start for s in np.linspace(0, 1, 200)]
-    seconds, _ = best(lambda: [robot.ikine_a(p) for p in poses], 2)
-    peer = len(poses) / seconds
-    return (f"ikine_a {peer:.3g} samples/s", f"{ours / peer:.2f}x")
+def plain_dls_loop(urdf: Path, q0: np.ndarray, session) -> float:
+    """Samples/s of the loop a user would write with Pinocchio alone: each sample of a 20 cm
+    line solved by damped least squares from the previous solution, to 1e-10."""
+    import pinocchio as pin
+
+    model = pin.buildModelFromUrdf(str(urdf))
+    data = model.createData()
+    tool = model.getFrameId("tool0")
+    pin.framesForwardKinematics(model, data, q0)
+    start = pin.SE3(data.oMf[tool])
+    targets = [pin.SE3(start.rotation, start.translation + np.array([0, 0.2 * s, 0])) for s in np.linspace(0, 1, 1000)]
+
+    def solve_all():
+        q = q0.copy()
+        for target in targets:
+            for _ in range(50):
+                pin.framesForwardKinematics(model, data, q)
+                error = pin.log6(data.oMf[tool].actInv(target)).vector
+                if np.linalg.norm(error) < 1e-10:
+                    break
+                jac = pin.computeFrameJacobian(model, data, q, tool, pin.ReferenceFrame.LOCAL)
+                q = q + jac.T @ np.linalg.solve(jac @ jac.T + 1e-6 * np.eye(6), error)
+        return q
+
+    seconds, _ = best(solve_all, 2)
+    return len(targets) / seconds
+
+
+# --- 3. minimum time --------------------------------------------------------------------------
+
+
+def bench_minimum_time(rows: list) -> None:
+    arm = "arm m = puma560(vmax = 2*rad/seconds, amax = 5*rad/seconds^2) from " + joints(HOME) + ";\n"
+    vias = ", ".join(joints(q) for q in VIAS[:-1])
+    toppra = minimum_time_toppra()
+    for profile in ("spline", "lspb"):
+        source = arm + f"move m to {joints(VIAS[-1])} via {vias} with profile = {profile};\n"
+        seconds, (session, result, _) = best(lambda: sampled(source, "m"))
+        duration = result.plan.motions[-1].duration
+        label = f"minimum time, 10 vias, 2 rad/s, 5 rad/s^2, {profile} ({checked(session, result)})"
+        if toppra is None:
+            rows.append((label, f"{duration:.3f} s (planned in {seconds * 1000:.0f} ms)", "TOPP-RA: not installed", ""))
+        else:
+            rows.append((label, f"{duration:.3f} s (planned in {seconds * 1000:.0f} ms)", f"TOPP-RA {toppra:.3f} s",
+                         f"{duration / toppra:.3f}x the time"))
+
+
+def minimum_time_toppra() -> float | None:
+    ta = peer("toppra")
+    if ta is None:
+        return None
+    import toppra.algorithm
+    import toppra.constraint
+
+    ta.setup_logging("WARNING")
+    waypoints = np.vstack([HOME, VIAS])
+    path = ta.SplineInterpolator(np.linspace(0, 1, len(waypoints)), waypoints)
+    limits = [toppra.constraint.JointVelocityConstraint(np.tile([[-2.0, 2.0]], (6, 1))),
+              toppra.constraint.JointAccelerationConstraint(np.tile([[-5.0, 5.0]], (6, 1)))]
+    solver = toppra.algorithm.TOPPRA(limits, path, gridpoints=np.linspace(0, 1, 2001),
+                                     parametrizer="ParametrizeConstAccel")
+    return float(solver.compute_trajectory().duration)
+
+
+# --- 4. compile latency -----------------------------------------------------------------------
 
 
 def bench_compile(rows: list) -> None:
     moves = "\n".join(f"move barm to joints({10 + i % 20}*deg, 45*deg, -170*deg, 0*deg, {30 + i % 15}*deg, 0*deg);"
                       for i in range(200))
-    seconds, plan = best(lambda: almove.Session().plan(moves), 3)
-    rows.append(("compile latency, 200 moves", f"{seconds / 200 * 1000:.3f} ms per move", "", ""))
+    seconds, _ = best(lambda: almove.Session().plan(moves))
+    rows.append(("compile latency, 200 move statements", f"{seconds / 200 * 1000:.3f} ms per statement", "", ""))
+    tour = HERE.parent / "programs" / "tour.al"
+    seconds, _ = best(lambda: subprocess.run([sys.executable, "-m", "almove", "check", str(tour)], check=True,
+                                             capture_output=True))
+    rows.append(("`almove check programs/tour.al`, wall", f"{seconds:.2f} s", "", ""))
+
+
+# --- 5. memory --------------------------------------------------------------------------------
 
 
 def bench_memory(rows: list) -> None:
-    source = joint_program(2)
+    source = through_vias(24, 20.0)  # 24 x 25 s = 10 minutes
     tracemalloc.start()
     start = time.perf_counter()
-    result = almove.Session().run(source, rate=1000.0)
+    result = almove.Session().run(source, rate=RATE)
+    with open(os.devnull, "w") as out:
+        write_csv(out, result.trajectories)
     seconds = time.perf_counter() - start
-    _, peak = tracemalloc.get_traced_memory()
+    _, streamed = tracemalloc.get_traced_memory()
+    tracemalloc.reset_peak()
+    trajectory = result.trajectories["barm"]
+    _, whole = tracemalloc.get_traced_memory()
     tracemalloc.stop()
-    duration = result.trajectories["barm"].t[-1]
-    rows.append((f"memory, {duration:.0f} s of motion at 1 kHz", f"peak {peak / 2**20:.1f} MiB in {seconds:.2f} s",
-                 "", ""))
+    minutes = (trajectory.t[-1] - trajectory.t[0]) / 60
+    rows.append((f"memory, {minutes:.0f} min at 1 kHz ({len(trajectory.t):,} samples)",
+                 f"peak {streamed / 2**20:.0f} MiB run + CSV in {seconds:.1f} s; "
+                 f"{whole / 2**20:.0f} MiB to hold the trajectory whole", "", ""))
 
 
 def main() -> None:
     rows: list = []
-    for bench in (bench_joint_sampling, bench_cartesian, bench_compile, bench_memory):
+    for bench in (bench_joint_sampling, bench_cartesian, bench_minimum_time, bench_compile, bench_memory):
         bench(rows)
-    widths = [max(len(r[i]) for r in rows + [("work", "almove", "peer", "ratio")]) for i in range(4)]
-    header = ("work", "almove", "peer", "ratio")
+    header = ("work", "almove", "peer", "almove / peer")
+    widths = [max(len(r[i]) for r in rows + [header]) for i in range(4)]
     for row in [header, tuple("-" * w for w in widths), *rows]:
         print("  ".join(cell.ljust(w) for cell, w in zip(row, widths)).rstrip())
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import LimitError, Span
-from ..planning.plan import SAMPLE_TOLERANCE, Motion
+from ..planning.plan import SAMPLE_TOLERANCE, Motion, samples
 
 LIMIT_RTOL = 1e-9
 MERGE_TOLERANCE = SAMPLE_TOLERANCE  # [s]: sample times closer than this are one time
@@ -54,9 +54,9 @@ class ArmTimeline:
     def state(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(q, qd, qdd, hand) of the arm at each time in ``t`` (sorted)."""
         n, dof = len(t), len(self.start_q)
-        q = np.empty((n, dof))
-        qd = np.zeros((n, dof))
-        qdd = np.zeros((n, dof))
+        q = samples(n, dof)
+        qd = samples(n, dof, zeros=True)
+        qdd = samples(n, dof, zeros=True)
         held, done = self.start_q, 0
         motions = self.motions
         if n and motions:

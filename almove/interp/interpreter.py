@@ -16,13 +16,15 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..errors import (AbortError, AffixmentError, ArithmeticFault, ArmParameterError, DeadlockError, ExecutionError,
-                      JointLimitError, LimitError, PlanningError, RuntimeDimensionError, Span, StepLimitError, UninitializedError)
+                      JointLimitError, LimitError, PlanningError, RuntimeDimensionError, SampleLimitError, Span,
+                      StepLimitError, UninitializedError)
 from ..execution.timeline import ArmTimeline, HandMove, check_samples
 from ..execution.trajectory import Recording, merge_times
 from ..lang import ast
 from ..planning.cartesian import plan_cartesian_motion
 from ..planning.joint import plan_joint_motion
 from ..planning.plan import Motion, Segment, sample_times
+from ..planning.request import Relation, duration_problem
 from ..values import operations as ops
 from ..values.dimension import DIMENSIONLESS, LENGTH, TIME
 from ..values.format import format_value
@@ -34,6 +36,9 @@ from .arms import Arm, HandRef, ModelCatalog
 from .motion import cartesian_request, request as motion_request
 
 DEFAULT_MAX_STEPS = 1_000_000
+#: The samples a session records in all (motions, pauses and hand movements at the path-update
+#: rate): about 200 bytes each per arm, so a run stays within a few gigabytes of memory.
+MAX_SAMPLES = 10_000_000
 
 
 @dataclass
@@ -88,6 +93,11 @@ class _Stop(Exception):
 
 
 HAND_SPEED = 0.1  # [m/s]: how fast hands open and close
+
+
+def _count(n: float) -> str:
+    """A number of samples: with thousands separators, or in scientific notation when huge."""
+    return f"{n:,.0f}" if n < 1e15 else f"{n:.3g}"
 
 
 def _summary(motion: Motion, arm: Arm) -> str:
@@ -198,6 +208,7 @@ class Interpreter:
         self.arms: dict[str, Arm] = {}  # in the order they came to exist
         self.timelines: dict[str, ArmTimeline] = {}
         self.sample_groups: list[np.ndarray] = [np.zeros(1)]
+        self.samples = 1  # in sample_groups, or that they would hold when only planning
         self.motions: list[Motion] = []
         # What is being moved, innermost last: (arm, the part's pose on its tool or None).
         # `here` is the tool frame, or the part's frame for `move PART to F`.
@@ -258,9 +269,10 @@ class Interpreter:
                 pass  # the checker has applied it
             case ast.Pause(duration):
                 seconds = self._eval(duration, env).value
-                if not (seconds >= 0 and math.isfinite(seconds)):
-                    raise ArithmeticFault(f"pause needs a finite duration of zero or more, not {seconds:.9g} s",
-                                          duration.span)
+                problem = duration_problem(seconds, "a pause")
+                if problem is not None:
+                    raise ArithmeticFault(problem[0], duration.span, hint=problem[1])
+                self._count_samples(seconds, "this pause", s.span)
                 if self.sampling:
                     self.sample_groups.append(sample_times(thread.clock, seconds, self.rate))
                 thread.clock += seconds
@@ -398,9 +410,13 @@ class Interpreter:
         finally:
             self._here.pop()
         if cartesian:
+            if opts.duration.relation in (Relation.EQ, Relation.GE):
+                # The planner samples the path: refuse a duration too long for that before it starts.
+                self._count_samples(opts.duration.value, "this motion", s.span, commit=False)
             motion, _ = plan_cartesian_motion(req, arm.ik, arm.kin, arm.base, arm.model.task_space.rows)
         else:
             motion = plan_joint_motion(req)
+        self._count_samples(motion.duration, "this motion", s.span)
         if self.sampling:
             motion = self._execute(motion, arm, opts, env, s)
         timeline.motions.append(motion)
@@ -468,6 +484,7 @@ class Interpreter:
                              quantity="opening", hint="give the arm a larger hand_max in its declaration")
         timeline = self._timeline(arm)
         duration = abs(width - arm.hand) / HAND_SPEED
+        self._count_samples(duration, "this hand movement", s.span)
         move = HandMove(thread.clock, duration, arm.hand, width)
         timeline.hand_moves.append(move)
         if self.sampling:
@@ -475,6 +492,25 @@ class Interpreter:
         arm.hand = width
         thread.clock += duration
         yield ADVANCED
+
+    def _count_samples(self, duration: float, what: str, span: Span | None, commit: bool = True) -> None:
+        """Count the samples of a motion, pause or hand movement of ``duration`` [s] at the
+        path-update rate before any is made; more than MAX_SAMPLES in all is an error (when only
+        planning too, so that `almove plan` refuses what `almove run` would)."""
+        x = duration * self.rate
+        needed = (math.floor(x + 1e-9) if x < 1e15 else x) + 1.0  # as sample_times makes them
+        if self.samples + needed <= MAX_SAMPLES:
+            if commit:
+                self.samples += int(needed)
+            return
+        hint = "lower the path-update rate (--rate) or the duration"
+        if needed > MAX_SAMPLES:
+            raise SampleLimitError(f"{what} would take {_count(needed)} samples ({duration:.6g} s at {self.rate:.6g} "
+                                   f"samples per second), more than the {MAX_SAMPLES:,} a run can record",
+                                   span, hint=hint, samples=needed, limit=MAX_SAMPLES)
+        raise SampleLimitError(f"with {what} the run would record {_count(self.samples + needed)} samples, more "
+                               f"than the {MAX_SAMPLES:,} it can hold", span, hint=hint + " of its motions and pauses",
+                               samples=self.samples + needed, limit=MAX_SAMPLES)
 
     def trajectories(self) -> Recording:
         """Every arm's trajectory on the run's one time axis (sampled when asked for)."""
@@ -605,6 +641,8 @@ class Interpreter:
                                         "this before the program runs") from None
         except ValueFault as e:
             raise ArithmeticFault(str(e), span) from None
+        except FloatingPointError as e:  # numpy overflowed before the operation could check
+            raise ArithmeticFault(f"the result is not a finite number ({e})", span) from None
 
     def _eval(self, e: ast.Expr, env: Env):
         match e:
@@ -647,7 +685,7 @@ class Interpreter:
             case ast.Not(operand):
                 return not self._eval(operand, env)
             case ast.Wrt(vec, frame):
-                return ops.wrt(self._eval(vec, env), self._eval(frame, env))
+                return self._arith(ops.wrt, self._eval(vec, env), self._eval(frame, env), e.span)
             case ast.Magnitude(operand):
                 return ops.magnitude(self._eval(operand, env))
             case ast.Construct(ast.TypeName.JOINTS, (ast.Name(name),)) if \

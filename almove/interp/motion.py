@@ -15,10 +15,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import ExecutionError, IKError, PlanningError, Span
+from ..errors import ArithmeticFault, ExecutionError, IKError, PlanningError, Span
 from ..lang import ast
 from ..planning.plan import Profile
-from ..planning.request import DurationSpec, JointMotionRequest, Limits, Relation
+from ..planning.request import DurationSpec, JointMotionRequest, Limits, Relation, duration_problem
 from ..values.operations import compose, inverse
 from ..values.quantities import Frame, Joints, Trans, Vector
 from .arms import Arm
@@ -54,6 +54,14 @@ def _positive(value: float, what: str, span: Span | None) -> float:
     return value
 
 
+def _duration(seconds: float, what: str, span: Span | None) -> float:
+    """A duration given by a clause [s]: 0, or within MIN_DURATION to MAX_DURATION."""
+    problem = duration_problem(seconds, what)
+    if problem is not None:
+        raise PlanningError(problem[0], span, hint=problem[1])
+    return seconds
+
+
 def read_options(s: ast.Move, evaluate: Evaluate, arm: Arm, per_joint) -> MoveOptions:
     opts = MoveOptions()
     monitors = []
@@ -73,10 +81,7 @@ def read_options(s: ast.Move, evaluate: Evaluate, arm: Arm, per_joint) -> MoveOp
                 elif name == "synchronized":
                     opts.synchronized = bool(evaluate(value))
                 elif name == "duration":
-                    seconds = evaluate(value).value
-                    if not (math.isfinite(seconds) and seconds >= 0):
-                        raise PlanningError(f"a duration must be zero or more, and finite, not {seconds:.9g} s",
-                                            value.span)
+                    seconds = _duration(evaluate(value).value, "a duration", value.span)
                     opts.duration = DurationSpec(Relation(relation.value), seconds, clause.span)
                 elif name == "speed_factor":
                     opts.speed_factor = _positive(evaluate(value).value, "with speed_factor", value.span)
@@ -107,11 +112,23 @@ def limits_for(arm: Arm, opts: MoveOptions) -> Limits:
     return base.scaled(opts.speed_factor).bounded(opts.velocity_bound, opts.acceleration_bound)
 
 
-def _displaced(frame: Frame, displacement) -> Frame:
+def _displaced(frame: Frame, displacement, what: str, span: Span | None) -> Frame:
     """``frame + D`` for a vector (station axes), ``frame * D`` for a trans (the frame's axes)."""
-    if isinstance(displacement, Vector):
-        return Frame(frame.rot, frame.pos + displacement.xyz)
-    return Frame(*compose(frame, displacement))
+    with np.errstate(over="ignore", invalid="ignore"):  # checked below, with the point's name
+        if isinstance(displacement, Vector):
+            moved = Frame(frame.rot, frame.pos + displacement.xyz)
+        else:
+            moved = Frame(*compose(frame, displacement))
+    return finite_point(moved, what, span)
+
+
+def finite_point(frame: Frame, what: str, span: Span | None) -> Frame:
+    """``frame``, if its position is finite: a motion cannot go to infinity."""
+    if not np.all(np.isfinite(frame.pos)):
+        x, y, z = frame.pos
+        raise ArithmeticFault(f"{what} is not a finite position: [{x:.6g}, {y:.6g}, {z:.6g}] m", span,
+                              hint="a value of the path overflowed; are its components within reason?")
+    return frame
 
 
 class PathBuilder:
@@ -154,8 +171,11 @@ class PathBuilder:
         return q
 
     def solve(self, frame: Frame, span: Span | None, what: str) -> np.ndarray:
+        finite_point(frame, what, span)
         if self.tool_on_part is not None:
-            frame = Frame(*compose(frame, self.tool_on_part))
+            with np.errstate(over="ignore", invalid="ignore"):  # checked, with the point's name
+                frame = Frame(*compose(frame, self.tool_on_part))
+            finite_point(frame, f"the tool at {what}", span)
         base = self.arm.base
         local = Frame(base.rot.T @ frame.rot, base.rot.T @ (frame.pos - base.pos))
         try:
@@ -185,7 +205,7 @@ def path_points(s: ast.Move, evaluate: Evaluate, arm: Arm, opts: MoveOptions, pe
     velocities: dict[int, object] = {}
     target_value = evaluate(s.target)
     if opts.departure is not None:
-        lift = _displaced(builder.start_frame, opts.departure)
+        lift = _displaced(builder.start_frame, opts.departure, "the departure point", s.span)
         points.append(builder.joints_of(lift, s.span, "the departure point"))
         spans.append(s.span)
         pinned.append(None)
@@ -196,10 +216,7 @@ def path_points(s: ast.Move, evaluate: Evaluate, arm: Arm, opts: MoveOptions, pe
         pin = None
         for item in via.where:
             if item.name.name == "duration":
-                pin = evaluate(item.value).value
-                if not (math.isfinite(pin) and pin >= 0):
-                    raise PlanningError(f"where duration must be zero or more, and finite, not {pin:.9g} s",
-                                        item.value.span)
+                pin = _duration(evaluate(item.value).value, "where duration", item.value.span)
             else:
                 velocities[len(points) - 1] = (evaluate(item.value), item.value.span)
         pinned.append(pin)
@@ -208,7 +225,7 @@ def path_points(s: ast.Move, evaluate: Evaluate, arm: Arm, opts: MoveOptions, pe
         if target_frame is None:  # joints(...): where the tool will be
             target_frame = builder.frame_at(per_joint(target_value, arm.joint_dims(), "the target",
                                                       s.target.span))
-        down = _displaced(target_frame, opts.approach)
+        down = _displaced(target_frame, opts.approach, "the approach point", s.span)
         points.append(builder.joints_of(down, s.span, "the approach point"))
         spans.append(s.span)
         pinned.append(None)
@@ -267,7 +284,7 @@ def cartesian_request(s: ast.Move, evaluate: Evaluate, arm: Arm, t0: float, rate
     names = ["the start"]
     pinned: list[float | None] = []
     if opts.departure is not None:
-        lift = _displaced(start, opts.departure)
+        lift = _displaced(start, opts.departure, "the departure point", s.span)
         poses.append(Pose(lift.rot, lift.pos))
         spans.append(s.span)
         names.append("the departure point")
@@ -279,14 +296,14 @@ def cartesian_request(s: ast.Move, evaluate: Evaluate, arm: Arm, t0: float, rate
         pin = None
         for item in via.where:
             if item.name.name == "duration":
-                pin = evaluate(item.value).value
+                pin = _duration(evaluate(item.value).value, "where duration", item.value.span)
         pinned.append(pin)
     target_value = evaluate(s.target)
     target_joints = per_joint(target_value, arm.joint_dims(), "the target", s.target.span) \
         if isinstance(target_value, Joints) else None
     target = pose_of(target_value, s.target.span, "the target")
     if opts.approach is not None:
-        down = _displaced(Frame(target.rot, target.pos), opts.approach)
+        down = _displaced(Frame(target.rot, target.pos), opts.approach, "the approach point", s.span)
         poses.append(Pose(down.rot, down.pos))
         spans.append(s.span)
         names.append("the approach point")

@@ -26,6 +26,9 @@ from .arms import ModelCatalog
 from .interpreter import DEFAULT_MAX_STEPS, Interpreter
 
 DEFAULT_RATE = 100.0  # [Hz], the path-update rate
+#: [Hz] the highest path-update rate: samples a microsecond apart are far finer than any
+#: controller's, and the Cartesian planner solves inverse kinematics at every one.
+MAX_RATE = 1_000_000.0
 DEFAULT_ROBOT = "puma560"
 
 
@@ -106,7 +109,8 @@ class Session:
             _on_deep_stack(lambda: checked.append(work()))
         except RecursionError:
             raise ParseError(f"the program nests statements or expressions more than about "
-                             f"{RECURSION_LIMIT // 10:,} deep", hint="split it into procedures") from None
+                             f"{RECURSION_LIMIT // 10:,} deep", self._checker.current,
+                             hint="split it into procedures") from None
         return checked[0]
 
     def plan(self, source: str, filename: str = "<string>") -> Plan:
@@ -119,8 +123,9 @@ class Session:
         return self._run(source, filename, rate, sampling=True)
 
     def _run(self, source: str, filename: str, rate: float, sampling: bool) -> Result:
-        if not (isinstance(rate, (int, float)) and math.isfinite(rate) and rate > 0):
-            raise ValueError(f"rate must be a positive number of samples per second, not {rate!r}")
+        if not (isinstance(rate, (int, float)) and math.isfinite(rate) and 0 < rate <= MAX_RATE):
+            raise ValueError(f"rate must be a positive number of samples per second, at most "
+                             f"{MAX_RATE:,.0f}, not {rate!r}")
         interp = self._interpreter
         interp.rate, interp.sampling = float(rate), sampling
         first_motion = len(interp.motions)

@@ -178,6 +178,9 @@ class Checker:
         self.generation = 0
         # The scope of the expression being checked; coercions read the units in force there.
         self._scope = self.globals
+        #: The span of the statement or expression being checked (where a nesting too deep to
+        #: check is reported).
+        self.current: Span | None = None
 
     # -- entry point
     def check(self, program: ast.Program, *, commit: bool = True) -> ast.Program:
@@ -200,6 +203,7 @@ class Checker:
         return tuple(self._stmt(s, scope, ctx) for s in stmts)
 
     def _stmt(self, s: ast.Stmt, scope: Scope, ctx: _Context) -> ast.Stmt:
+        self.current = s.span
         match s:
             case ast.Decl():
                 self._declare(s, scope)
@@ -862,6 +866,7 @@ class Checker:
     # -- expressions
     def _expr(self, e: ast.Expr, scope: Scope, ctx: _Context) -> tuple[ast.Expr, SType]:
         self._scope = scope
+        self.current = e.span
         result = self._expr_inner(e, scope, ctx)
         self._scope = scope
         return result

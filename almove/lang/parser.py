@@ -8,6 +8,8 @@ loaded once with Lark's LALR parser. No Lark type leaves this module: syntax err
 from __future__ import annotations
 
 import functools
+import math
+import sys
 from pathlib import Path
 
 import lark
@@ -61,7 +63,12 @@ def parse(source: str) -> ast.Program:
         tree = _lark().parse(source)
     except lark.exceptions.UnexpectedInput as e:
         raise _syntax_error(e, source) from None
-    return _ToAst().transform(tree)
+    try:
+        return _ToAst().transform(tree)
+    except lark.exceptions.VisitError as e:
+        if isinstance(e.orig_exc, ParseError):  # raised by a rule below, with its span
+            raise e.orig_exc from None
+        raise
 
 
 def is_incomplete(source: str) -> bool:
@@ -182,6 +189,10 @@ def _meta_span(meta) -> Span | None:
     if getattr(meta, "empty", True):
         return None
     return Span(meta.line, meta.column, meta.end_line, meta.end_column, meta.start_pos, meta.end_pos)
+
+
+def _shortened(text: str, width: int = 24) -> str:
+    return text if len(text) <= width else text[:width // 2] + "..." + text[-(width // 2):]
 
 
 def _ident(token: Token) -> ast.Ident:
@@ -363,7 +374,12 @@ class _ToAst(Transformer_NonRecursive):
 
     # -- expressions
     def number(self, meta, c):
-        return ast.Number(float(c[0]), span=_meta_span(meta))
+        value = float(c[0])
+        if not math.isfinite(value):
+            raise ParseError(f"the number {_shortened(str(c[0]))} is too large: the largest is about "
+                             f"{sys.float_info.max:.3g}", _meta_span(meta),
+                             hint="numbers are double-precision floats: is the exponent right?")
+        return ast.Number(value, span=_meta_span(meta))
 
     def string(self, meta, c):
         return ast.String(_unquote(c[0]), span=_meta_span(meta))

@@ -216,6 +216,11 @@ def _initial_durations(req: JointMotionRequest, minimum: np.ndarray) -> tuple[np
     pinned_total = float(np.nansum(pinned))
     budget = asked - pinned_total
     moving = free & (minimum > 0)
+    if free.any() and budget <= 0 and moving.any() and not np.any(pinned > 0):
+        raise PlanningError(f"with duration {relation.value} {asked:.6g} s the arm has no time to move, but "
+                            f"this motion moves its joints", req.duration.span,
+                            hint="give the motion time to move (only a move to where the arm already is "
+                                 "takes 0 s)")
     if free.any() and budget <= 0 and moving.any():
         raise PlanningError(f"the via points' `where duration` add up to {pinned_total:.6g} s, which "
                             f"leaves nothing of the motion's {asked:.6g} s for the other segments",
@@ -371,16 +376,17 @@ class _Flat:
 
     @staticmethod
     def of(built: _Built) -> _Flat:
-        coeffs, length, joint, segment, t0 = [], [], [], [], []
-        for i, seg in enumerate(built.segments):
-            for j, pieces in enumerate(seg.joints):
-                ends = np.append(pieces.starts[1:], seg.duration)
-                coeffs.append(pieces.coeffs)
-                length.append(ends - pieces.starts)
-                t0.append(seg.t0 + pieces.starts)
-                joint.append(np.full(len(ends), j))
-                segment.append(np.full(len(ends), i))
-        return _Flat(*(np.concatenate(x) for x in (coeffs, length, joint, segment, t0)))
+        pieces = [(i, j, p) for i, seg in enumerate(built.segments) for j, p in enumerate(seg.joints)]
+        counts = np.array([len(p.starts) for _, _, p in pieces])
+        starts = np.concatenate([p.starts for _, _, p in pieces])
+        segment = np.repeat([i for i, _, _ in pieces], counts)
+        durations = np.array([seg.duration for seg in built.segments])[segment]
+        ends = np.append(starts[1:], 0.0)
+        last = np.cumsum(counts) - 1  # each joint's last piece ends with its segment
+        ends[last] = durations[last]
+        t0 = np.array([seg.t0 for seg in built.segments])[segment] + starts
+        return _Flat(np.concatenate([p.coeffs for _, _, p in pieces]), ends - starts,
+                     np.repeat([j for _, j, _ in pieces], counts), segment, t0)
 
     def peaks(self, order: int) -> tuple[np.ndarray, np.ndarray]:
         """Per piece, the largest |derivative of this order| and the program time of it."""

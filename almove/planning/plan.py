@@ -71,15 +71,13 @@ def _horner(coeffs: np.ndarray, s: np.ndarray) -> np.ndarray:
     return out
 
 
-def _horner_rows(coeffs: np.ndarray, degree: int, s: np.ndarray) -> np.ndarray:
-    """(dof, n): row j is sum_k coeffs[j, k] s^k for k <= degree. Joints are rows so that each
-    numpy loop runs along the samples."""
-    out = np.empty((len(coeffs), len(s)))
+def _horner_into(out: np.ndarray, coeffs: np.ndarray, degree: int, s: np.ndarray) -> None:
+    """out[j, n] = sum_k coeffs[j, k] s[n]^k for k <= degree, in place. Joints are rows (out is
+    dof x n) so that each numpy loop runs along the samples."""
     out[:] = coeffs[:, degree, None]
     for k in range(degree - 1, -1, -1):
         out *= s
         out += coeffs[:, k, None]
-    return out
 
 
 def _degree(coeffs: np.ndarray) -> np.ndarray:
@@ -192,19 +190,24 @@ class PieceTable:
 
     @staticmethod
     def of(joints: tuple[JointPieces, ...]) -> PieceTable:
+        if all(len(p.starts) == 1 for p in joints):  # one polynomial per joint (cubic, quintic, ...)
+            return PieceTable._of_table(np.zeros(1), np.stack([p.coeffs for p in joints], axis=1))
         starts = np.unique(np.concatenate([p.starts for p in joints]))
         rows, shifts = [], []
         for p in joints:  # each joint's piece under each common piece, and how far into it
             own = np.clip(np.searchsorted(p.starts, starts, side="right") - 1, 0, len(p.starts) - 1)
             rows.append(p.coeffs[own])
             shifts.append(starts - p.starts[own])
-        table = _taylor_shift(np.stack(rows, axis=1), np.stack(shifts, axis=1))
+        return PieceTable._of_table(starts, _taylor_shift(np.stack(rows, axis=1), np.stack(shifts, axis=1)))
+
+    @staticmethod
+    def _of_table(starts: np.ndarray, table: np.ndarray) -> PieceTable:
         coeffs = np.stack([table, _derivative(table), _derivative(_derivative(table))])
-        degree = _degree(coeffs).max(axis=2)
-        return PieceTable(starts, coeffs, degree)
+        return PieceTable(starts, coeffs, _degree(coeffs).max(axis=2))
 
     def fill(self, tau: np.ndarray, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> None:
-        """q, qd, qdd (len(tau), dof) at the sorted segment times tau, written in place."""
+        """q, qd, qdd (len(tau), dof) at the sorted segment times tau, written in place (fastest
+        when they are column-major, as trajectories are: see ``samples``)."""
         edges = np.concatenate([[0], np.searchsorted(tau, self.starts[1:], side="left"), [len(tau)]])
         for m in range(len(self.starts)):
             a, b = edges[m], edges[m + 1]
@@ -212,15 +215,20 @@ class PieceTable:
                 continue
             s = tau[a:b] - self.starts[m]
             for out, order in ((q, 0), (qd, 1), (qdd, 2)):
-                out[a:b] = _horner_rows(self.coeffs[order, m], self.degree[order, m], s).T
+                _horner_into(out[a:b].T, self.coeffs[order, m], self.degree[order, m], s)
+
+
+def samples(n: int, dof: int, zeros: bool = False) -> np.ndarray:
+    """An (n, dof) array for samples, column-major: each joint's samples lie together."""
+    return (np.zeros if zeros else np.empty)((dof, n)).T
 
 
 def _sorted_evaluation(fill, t: np.ndarray, dof: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(q, qd, qdd) at times t in any order, from ``fill`` that needs them sorted."""
-    q, qd, qdd = (np.empty((len(t), dof)) for _ in range(3))
+    q, qd, qdd = (samples(len(t), dof) for _ in range(3))
     if len(t) > 1 and np.any(np.diff(t) < 0):
         order = np.argsort(t, kind="stable")
-        sq, sqd, sqdd = (np.empty((len(t), dof)) for _ in range(3))
+        sq, sqd, sqdd = (samples(len(t), dof) for _ in range(3))
         fill(t[order], sq, sqd, sqdd)
         q[order], qd[order], qdd[order] = sq, sqd, sqdd
     else:

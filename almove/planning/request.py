@@ -3,12 +3,33 @@
 from __future__ import annotations
 
 import enum
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..errors import Span
-from .plan import Profile, Space
+from .plan import SAMPLE_TOLERANCE, Profile, Space
+
+#: A duration (``with duration``, ``where duration``, ``pause``) is 0 s or within this range [s]:
+#: shorter ones are below the resolution of the time axis (samples closer than SAMPLE_TOLERANCE
+#: are one time), longer ones (about 32 years) overflow the profiles' polynomials.
+MIN_DURATION = SAMPLE_TOLERANCE
+MAX_DURATION = 1e9
+
+
+def duration_problem(seconds: float, what: str = "a duration") -> tuple[str, str] | None:
+    """(message, hint) saying why ``seconds`` cannot be a duration, or None if it can."""
+    if not (math.isfinite(seconds) and seconds >= 0):
+        return (f"{what} must be zero or more, and finite, not {seconds:.9g} s",
+                "a motion or pause cannot take negative or endless time")
+    if 0 < seconds < MIN_DURATION:
+        return (f"{what} must be 0 s or at least {MIN_DURATION:g} s (the resolution of the time axis), "
+                f"not {seconds:.9g} s", "give 0 s for no time at all, or a duration of at least 1 ns")
+    if seconds > MAX_DURATION:
+        return (f"{what} must be at most {MAX_DURATION:g} s (about 32 years), not {seconds:.9g} s",
+                "is the unit right? durations are in seconds unless a unit word says otherwise")
+    return None
 
 
 class Relation(enum.Enum):

@@ -28,6 +28,10 @@ def _checked(xyz: np.ndarray) -> np.ndarray:
     return xyz
 
 
+def _finite_pose(rot: np.ndarray, pos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    return rot, _checked(pos)
+
+
 def add(a, b):
     match a, b:
         case Scalar(x, d), Scalar(y, e):
@@ -75,11 +79,11 @@ def mul(a, b):
         case Rot(r), Rot(q):
             return Rot(r @ q)
         case Rot(r), Vector(v, d):
-            return Vector(r @ v, d)
+            return Vector(_checked(r @ v), d)
         case Trans(), Trans():
-            return Trans(*compose(a, b))
+            return Trans(*_finite_pose(*compose(a, b)))
         case Pose(), Pose():
-            return Frame(*compose(a, b))
+            return Frame(*_finite_pose(*compose(a, b)))
         case Pose(), Vector(v, d):
             _same(d, LENGTH, "transform")
             return Vector(_checked(a.rot @ v + a.pos), LENGTH)
@@ -144,7 +148,7 @@ def magnitude(a) -> Scalar:
 
 def wrt(v: Vector, f) -> Vector:
     rot = f.matrix if isinstance(f, Rot) else f.rot
-    return Vector(rot @ v.xyz, v.dim)
+    return Vector(_checked(rot @ v.xyz), v.dim)
 
 
 #: Vectors, rots, frames and trans are equal when every component agrees within this

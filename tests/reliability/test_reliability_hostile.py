@@ -8,6 +8,7 @@ import io
 import re
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -49,31 +50,30 @@ RUNTIME = {
     "division_by_zero_in_a_duration": (f"scalar z; z <- 0; move barm to joints({SIDE}) with duration = (1/z)*seconds;", "division by zero"),
     "nan_0_over_0_in_a_duration": (f"scalar z; z <- 0; move barm to joints({SIDE}) with duration = (z/z)*seconds;", "division by zero"),
     "inf_product_in_a_duration": (f"move barm to joints({SIDE}) with duration = 1e308*1e308*seconds;", "not a finite number"),
-    "inf_literal_in_a_duration": (f"move barm to joints({SIDE}) with duration = 1e999*seconds;", "not a finite number"),
-    "inf_in_a_duration_at_least": (f"move barm to joints({SIDE}) with duration >= 1e999*seconds;", "not a finite number"),
+    "inf_in_a_duration_at_least": (f"move barm to joints({SIDE}) with duration >= 1e308*1e308*seconds;", "not a finite number"),
     "inf_in_a_via_duration": (f"move barm to joints({SIDE}) via joints({HOME}) where duration = 1e308*1e308*seconds;", "not a finite number"),
     "inf_in_a_joint_target": ("move barm to joints(1e308*1e308*deg, 45*deg, -180*deg, 0*deg, 45*deg, 0*deg);", "not a finite number"),
-    "inf_bare_joint_with_units": ("units deg; move barm to joints(1e999, 45, -180, 0, 45, 0);", "joint 1 of barm is inf rad"),
+    "inf_bare_joint_with_units": ("units deg; move barm to joints(1e308*1e308, 45, -180, 0, 45, 0);", "not a finite number"),
     "nan_in_a_joint_target": ("scalar z; z <- 0; move barm to joints(z/z*deg, 45*deg, -180*deg, 0*deg, 45*deg, 0*deg);", "division by zero"),
-    "inf_in_a_via_joint": ("units deg; move barm to joints(10, 45, -180, 0, 45, 0) via joints(1e999, 45, -180, 0, 45, 0);", "via point 1"),
+    "inf_in_a_via_joint": ("units deg; move barm to joints(10, 45, -180, 0, 45, 0) via joints(1e308*1e308, 45, -180, 0, 45, 0);", "not a finite number"),
     "inf_in_a_vector_target": ("move barm to pos(barm) + vector(1e308*1e308, 0, 0)*cm;", "not a finite number"),
-    "inf_literal_in_a_vector": ("move barm to pos(barm) + vector(1e999, 0, 0)*cm;", "not a finite vector"),
     "nan_in_a_vector_target": ("scalar z; z <- 0; move barm to pos(barm) + vector(z/z, 0, 0)*cm linearly;", "division by zero"),
     "inf_in_a_frame_position": ("frame f; f <- frame(nilrot, vector(1e308*1e308, 0, 0)*m); move barm to f;", "not a finite number"),
-    "inf_in_a_rotation_angle": ("units deg; frame f; f <- frame(rot(zhat, 1e999), pos(barm)); move barm to f;", "the angle is not a finite number"),
+    "inf_in_a_rotation_angle": ("units deg; frame f; f <- frame(rot(zhat, 1e308*1e308), pos(barm)); move barm to f;", "not a finite number"),
     "nan_in_a_rotation_angle": ("scalar z; z <- 0; frame f; f <- frame(rot(zhat, z/z*deg), pos(barm)); move barm to f;", "division by zero"),
-    "inf_in_a_departure": ("move barm to pos(barm) + vector(5, 0, 0)*cm with departure = vector(0, 0, 1e999)*cm;", "not a finite"),
-    "inf_in_a_velocity_rate": (f"move barm to joints({SIDE}) with velocity = 1e999*rad/seconds;", "not a finite number"),
+    "inf_in_a_departure": ("move barm to pos(barm) + vector(5, 0, 0)*cm with departure = vector(0, 0, 1e308*1e308)*cm;", "not a finite"),
+    "overflowing_departure_point": ("move barm to pos(barm) + vector(5, 0, 0)*cm with departure = vector(1.7e308, 0, 0)*m + vector(1e308, 0, 0)*m;", "not a finite"),
+    "approach_point_at_infinity": ("frame f; f <- frame(nilrot, vector(1.7e308, 0, 0)*m);\nmove barm to f with approach = vector(1.7e308, 0, 0)*m;", "the approach point is not a finite position"),
+    "inf_in_a_velocity_rate": (f"move barm to joints({SIDE}) with velocity = 1e308*1e308*rad/seconds;", "not a finite number"),
     "nan_in_a_velocity_rate": (f"scalar z; z <- 0; move barm to joints({SIDE}) with velocity = z/z*rad/seconds with profile = trapezoid;", "division by zero"),
     "nan_in_an_acceleration": (f"scalar z; z <- 0; move barm to joints({SIDE}) with acceleration = z/z*rad/seconds^2 with profile = lspb;", "division by zero"),
     "inf_in_a_speed": ("move barm to pos(barm) + vector(5, 0, 0)*cm linearly with speed = 1e308*1e308*m/seconds;", "not a finite number"),
     "zero_speed": ("move barm to pos(barm) + vector(5, 0, 0)*cm linearly with speed = 0*m/seconds;", "positive, finite"),
-    "inf_speed_factor": (f"units deg; move barm to joints(10, 45, -180, 0, 45, 0) with speed_factor = 1e999;", "positive, finite number, not inf"),
+    "inf_speed_factor": (f"units deg; move barm to joints(10, 45, -180, 0, 45, 0) with speed_factor = 1e308*1e308;", "not a finite number"),
     "inf_hand_opening": ("open bhand to 1e308*1e308*cm;", "not a finite number"),
     "inf_link_length": ("arm a = planar2r(l1 = 1e308*1e308*m); move a to joints(10*deg, 10*deg);", "not a finite number"),
-    "inf_arm_base": ("arm a = planar2r at frame(nilrot, vector(1e999, 0, 0)*m);", "not a finite vector"),
-    "nan_from_inf_minus_inf": ("print(1e999 - 1e999);", "not a finite number (nan)"),
-    "nan_from_zero_times_inf": ("print(0*1e999);", "not a finite number (nan)"),
+    "inf_arm_base": ("arm a = planar2r at frame(nilrot, vector(1e308*1e308, 0, 0)*m);", "not a finite number"),
+    "inf_from_a_product": ("print(1e308*10 - 1e308);", "not a finite number (inf)"),
     "power_overflow": ("print(10^400);", "too large"),
     "inf_pause": ("pause 1e308*1e308*seconds;", "not a finite number"),
     "negative_pause": ("pause -1*seconds;", "zero or more"),
@@ -116,6 +116,12 @@ STATIC = {
     "utf16_file": ("print(1);".encode("utf-16"), "binary file"),
     "non_utf8_latin1": (b'print("caf\xe9");\n', "not valid UTF-8"),
     "non_utf8_lone_continuation_bytes": (b"print(1);\n\x80\x81\n", "not valid UTF-8"),
+    "inf_literal": ("print(1e999);", "the number 1e999 is too large"),
+    "inf_literal_in_a_duration": (f"move barm to joints({SIDE}) with duration = 1e999*seconds;", "too large"),
+    "inf_literal_in_a_vector": ("move barm to pos(barm) + vector(1e999, 0, 0)*cm;", "too large"),
+    "inf_literal_under_units": ("units cm; move barm to pos(barm) + vector(5, 0, 0)*cm with departure = vector(0, 0, 1e999);", "too large"),
+    "nan_from_inf_minus_inf": ("print(1e999 - 1e999);", "too large"),
+    "inf_integer_literal": ("print(" + "9" * 400 + ");", "too large"),
 }
 
 
@@ -143,19 +149,13 @@ NESTED = {
     "power": "print(" + "1^" * DEPTH + "1);",
     "cobegin": "cobegin " * 300 + "print(1)" + " coend" * 300 + ";",
 }
-CHECK_RECURSES = pytest.mark.xfail(strict=True, raises=RecursionError, reason=(
-    "almove check: Session.check parses and checks on the calling thread, not on the deep stack "
-    "that Session.run uses, so deeply nested source raises RecursionError (a traceback)"))
-
-
 @pytest.mark.parametrize("name", sorted(NESTED))
 def test_deep_nesting_runs(here, name):
     code, out, err = cli(here, NESTED[name])
     assert (code, out, err) == (0, "1\n", "")
 
 
-@pytest.mark.parametrize("name", [pytest.param(n, marks=[] if n in ("parentheses", "cobegin") else CHECK_RECURSES)
-                                  for n in sorted(NESTED)])
+@pytest.mark.parametrize("name", sorted(NESTED))
 def test_deep_nesting_checks(here, name):
     code, out, err = cli(here, NESTED[name], command="check")
     assert (code, out, err) == (0, "prog.al: ok\n", "")
@@ -167,12 +167,11 @@ def test_deep_nesting_with_a_static_error_inside_is_located(here):
     assert_diagnostic(err, "unknown name 'nosuch'")
 
 
-@pytest.mark.xfail(strict=True, reason="the recursion-depth diagnostic has no line and column: "
-                   "'prog.al: error: statements, expressions or procedure calls nest more than about 20,000 deep'")
 def test_runaway_recursion_is_located(here):
     code, _, err = cli(here, "procedure p(scalar n); if n > 0 then p(n - 1);\np(100000);")
     assert code == 70
     assert_diagnostic(err, "nest more than")
+    assert err.startswith("prog.al:1:38: ")  # the call that recursed once too often
 
 
 # -- files, the empty program, options -------------------------------------------------------
@@ -240,49 +239,61 @@ def test_hostile_cases_covered_by_golden_programs(name, code, fragment):
     assert "Traceback" not in golden
 
 
-# -- defects: expected behaviour, failing today -------------------------------------------------
+# -- values at the ends of the float range ---------------------------------------------------
 
-@pytest.mark.xfail(strict=True, reason="a bare vector with an infinite component under `units cm` is "
-                   "not checked: the departure point [x, y, inf] reaches IK and is reported as out of "
-                   "reach with 'residual nan m'")
 def test_an_infinite_bare_vector_under_units_is_not_finite(here):
-    code, _, err = cli(here, "units cm; move barm to pos(barm) + vector(5, 0, 0)*cm with departure = vector(0, 0, 1e999);")
+    code, _, err = cli(here, "units cm; move barm to pos(barm) + vector(5, 0, 0)*cm with departure = vector(0, 0, 1e308*1e308);")
     assert code == 70
     assert_diagnostic(err, "not a finite")
 
 
-@pytest.mark.xfail(strict=True, reason="a number literal that overflows (1e999) is inf, and inf "
-                   "flows through assignment, print, max, abs, sqrt: `print(1e999)` prints 'inf' and "
-                   "exits 0, though a result that is not finite is documented as a runtime error")
+def test_a_path_point_that_overflows_is_named(here):
+    code, _, err = cli(here, "frame f; f <- frame(nilrot, vector(1.7e308, 0, 0)*m);\n"
+                             "move barm to f with approach = vector(1.7e308, 0, 0)*m;")
+    assert code == 70
+    assert_diagnostic(err, "the approach point is not a finite position: [inf, 0, 0] m")
+    assert "residual" not in err and err.startswith("prog.al:2:1: ")
+
+
 @pytest.mark.parametrize("source", ["print(1e999);", "scalar s; s <- 1e999; print(s);",
                                     "print(sqrt(1e999));", "print(max(1e999, 1));"])
 def test_an_infinite_literal_is_an_error(here, source):
     code, out, err = cli(here, source)
-    assert code in (65, 70) and "inf" not in out
-    assert_diagnostic(err)
+    assert code == 65 and out == ""
+    assert_diagnostic(err, "is too large")
 
 
-LONG = {
-    "a_motion_of_1e12_seconds": f"move barm to joints({SIDE}) with duration = 1e12*seconds;",
-    "a_pause_of_1e12_seconds": "pause 1e12*seconds;",
+LONG = {  # the longest duration is 1e9 s; the samples of a run at most 10,000,000
+    "a_motion_of_1e12_seconds": (f"move barm to joints({SIDE}) with duration = 1e12*seconds;", "at most 1e+09 s"),
+    "a_pause_of_1e12_seconds": ("pause 1e12*seconds;", "at most 1e+09 s"),
+    "a_motion_of_1e9_samples": (f"move barm to joints({SIDE}) with duration = 1e7*seconds;", "1,000,000,001 samples"),
+    "a_cartesian_motion_of_1e9_samples": ("move barm to here + 5*cm*zhat linearly with duration = 1e7*seconds;",
+                                          "1,000,000,001 samples"),
+    "a_hand_movement_of_1e9_samples": ("arm a = planar2r(hand_max = 1e6*m); open hand(a) to 1e6*m;", "samples"),
+    "pauses_of_1e7_samples_in_all": ("pause 6e4*seconds; pause 6e4*seconds;", "the run would record 12,000,003 samples"),
 }
 
 
-@pytest.mark.xfail(strict=True, raises=MemoryError, reason=(
-    "sampling a motion or pause far longer than memory allows raises numpy's MemoryError out of "
-    "the command (a traceback, exit 1) instead of a located error"))
 @pytest.mark.parametrize("name", sorted(LONG))
 def test_a_motion_too_long_to_sample_is_an_error(here, name):
-    code, _, err = cli(here, LONG[name], "--quiet")
+    source, fragment = LONG[name]
+    started = time.monotonic()
+    code, _, err = cli(here, source, "--quiet")
     assert code == 70
-    assert_diagnostic(err)
+    assert_diagnostic(err, fragment)
+    assert time.monotonic() - started < 10  # refused before anything is sampled
 
 
-@pytest.mark.xfail(strict=True, raises=MemoryError, reason="--rate 1e12 on a 0.46 s move: numpy MemoryError, a traceback")
 def test_a_rate_too_high_to_sample_is_an_error(here):
     code, _, err = cli(here, f"move barm to joints({SIDE});", "--rate", "1e12", "--quiet")
     assert code in (2, 70)
     assert "Traceback" not in err
+
+
+def test_a_rate_that_makes_too_many_samples_is_located(here):
+    code, _, err = cli(here, f"move barm to joints({SIDE}) with duration = 20*seconds;", "--rate", "1e6", "--quiet")
+    assert code == 70
+    assert_diagnostic(err, "at 1e+06 samples per second", "--rate")
 
 
 def test_lspb_through_a_via_point_at_the_start_plans_a_short_motion(here):
@@ -295,29 +306,25 @@ def test_lspb_through_a_via_point_at_the_start_plans_a_short_motion(here):
     assert durations and durations[0] < 10
 
 
-@pytest.mark.xfail(strict=True, reason="finite but extreme durations fail inside the planner: "
-                   "'this statement could not be computed (OverflowError / ValueError: math domain "
-                   "error)', with the hint that this is a bug in almove")
-@pytest.mark.parametrize("duration", ["1e300*seconds", "1e-300*seconds"])
-def test_extreme_finite_durations_get_a_real_diagnostic(here, duration):
+@pytest.mark.parametrize("duration, fragment", [("1e300*seconds", "at most 1e+09 s"),
+                                                ("1e-300*seconds", "at least 1e-09 s")])
+def test_extreme_finite_durations_get_a_real_diagnostic(here, duration, fragment):
     code, _, err = cli(here, f"move barm to joints({SIDE}) with duration = {duration};")
     assert code == 70
-    assert_diagnostic(err)
+    assert_diagnostic(err, fragment)
     assert "could not be computed" not in err
 
 
-@pytest.mark.xfail(strict=True, reason="a zero `with duration` on a joint move without via points "
-                   "is reported as \"the via points' `where duration` add up to 0 s\"")
 def test_zero_duration_message_does_not_invent_via_points(here):
     code, _, err = cli(here, f"move barm to joints({SIDE}) with duration = 0*seconds;")
     assert code == 70
+    assert_diagnostic(err, "no time to move")
     assert "via point" not in err
 
 
-@pytest.mark.xfail(strict=True, reason="numpy RuntimeWarnings (invalid value / overflow / divide by "
-                   "zero) are printed on stderr beside the diagnostic")
 @pytest.mark.parametrize("source", [
     "units cm; move barm to pos(barm) + vector(5, 0, 0)*cm with departure = 1e999*zhat;",
+    "units cm; move barm to pos(barm) + vector(5, 0, 0)*cm with departure = 1e308*1e308*zhat;",
     f"move barm to joints({SIDE}) with duration = 1e-300*seconds;",
     "arm a = planar2r(l1 = 1e300*m, l2 = 1e300*m); move a to joints(10*deg, 10*deg);",
 ])
@@ -326,3 +333,4 @@ def test_no_numpy_warnings_on_stderr(tmp_path, source):
     result = subprocess.run([sys.executable, "-m", "almove", "run", "prog.al", "--quiet"], cwd=tmp_path,
                             capture_output=True, text=True, timeout=60)
     assert "Warning" not in result.stderr, result.stderr
+    assert result.returncode in (65, 70) and LOCATED.match(result.stderr), result.stderr

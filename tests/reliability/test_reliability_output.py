@@ -8,6 +8,7 @@ from __future__ import annotations
 import io
 import os
 import stat
+import threading
 from pathlib import Path
 
 import pytest
@@ -99,8 +100,6 @@ def test_an_unwritable_output_is_exit_73_and_leaves_no_temporary_file(tmp_path):
     assert sorted(os.listdir(tmp_path)) == ["out.csv", "prog.al"]
 
 
-@pytest.mark.xfail(strict=True, reason="the message of an output file that cannot be written names "
-                   "the temporary file ('cannot write '/.../.out.csv.x1y2z3.tmp': ...'), not FILE")
 @pytest.mark.parametrize("where", ["missing_directory", "directory"])
 def test_an_unwritable_output_names_the_file_asked_for(tmp_path, where):
     (tmp_path / "prog.al").write_text(OK)
@@ -115,13 +114,38 @@ def test_an_unwritable_output_names_the_file_asked_for(tmp_path, where):
     assert ".tmp" not in err.getvalue()
 
 
-@pytest.mark.xfail(strict=True, reason="the temporary file is renamed over FILE whatever FILE is: "
-                   "`--csv` to a named pipe (or, as root, to a device such as /dev/stdout or /dev/null) "
-                   "replaces the pipe or device node with a regular file instead of writing into it")
-def test_csv_into_a_named_pipe_keeps_the_pipe(tmp_path):
-    fifo = tmp_path / "pipe.csv"
+def read_fifo(fifo: Path) -> tuple[threading.Thread, list[bytes]]:
+    """A reader at the other end of a named pipe (writing into one blocks until it is opened)."""
+    received: list[bytes] = []
+
+    def read() -> None:
+        with open(fifo, "rb") as pipe:
+            received.append(pipe.read())
+
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
+    return reader, received
+
+
+@pytest.mark.parametrize("option", ["--csv", "--html"])
+def test_output_into_a_named_pipe_keeps_the_pipe(tmp_path, option):
+    """Not a regular file: written into directly, not replaced by the temporary file."""
+    fifo = tmp_path / "pipe.out"
     os.mkfifo(fifo)
     (tmp_path / "prog.al").write_text(OK)
+    reader, received = read_fifo(fifo)
     out, err = io.StringIO(), io.StringIO()
-    main(["run", str(tmp_path / "prog.al"), "--csv", str(fifo)], stdout=out, stderr=err)
+    assert main(["run", str(tmp_path / "prog.al"), option, str(fifo)], stdout=out, stderr=err) == 0, err.getvalue()
+    reader.join(timeout=30)
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+    assert received and received[0].lstrip().startswith(b"t," if option == "--csv" else b"<!DOCTYPE html>")
+    assert sorted(os.listdir(tmp_path)) == ["pipe.out", "prog.al"]  # no temporary file
+
+
+def test_a_failing_run_writes_nothing_into_a_named_pipe(tmp_path):
+    fifo = tmp_path / "pipe.csv"
+    os.mkfifo(fifo)
+    (tmp_path / "prog.al").write_text(RUNTIME)
+    out, err = io.StringIO(), io.StringIO()
+    assert main(["run", str(tmp_path / "prog.al"), "--csv", str(fifo)], stdout=out, stderr=err) == 70
     assert stat.S_ISFIFO(os.lstat(fifo).st_mode)

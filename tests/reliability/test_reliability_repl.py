@@ -26,8 +26,9 @@ TOKENS = ["begin", "end", ";", "(", ")", ",", "<-", "*", "/", "1/0", "0/0", "1e9
           "}", '"', "--", "comment", "if", "then", "else", "while", "do", "until", "wait", "signal",
           "cobegin", "coend", "abort", "stop", "return", "procedure", "units", "\t", "\u00e9", "\u2297"]
 #: Arguments of :save and :load. The tests run in a temporary directory, so relative names land
-#: there; absolute ones stay under it ({DIR}), except /nonexistent (a write there fails). Never a
-#: device such as /dev/null: :save would rename its temporary file over the device node.
+#: there; absolute ones stay under it ({DIR}), except /nonexistent (a write there fails). No device
+#: such as /dev/null, so that a regression cannot replace a device node of the machine running
+#: the tests: test_repl_save_into_a_named_pipe_keeps_the_pipe checks that rule on a named pipe.
 ODD_ARGUMENTS = ["", " ", "   x y z  ", ".", "..", "/nonexistent/dir/file.al", "~", "-", "--help",
                  ":quit", "\u00e9t\u00e9.al", "a" * 300, "file with spaces.al", "*", "{DIR}",
                  "{DIR}/", "{DIR}/saved.al", "{DIR}/binary.al", "{DIR}/latin1.al", "{DIR}/missing.al",
@@ -156,8 +157,6 @@ def test_repl_save_then_load_round_trips(tmp_path):
     assert "Traceback" not in err.getvalue()
 
 
-@pytest.mark.xfail(strict=True, reason="a NUL byte in the argument of :save or :load raises "
-                   "ValueError ('embedded null byte') out of Repl.command: the REPL dies")
 @pytest.mark.parametrize("command", [":save", ":load"])
 def test_repl_nul_byte_in_a_file_name_is_reported(command, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
@@ -166,3 +165,34 @@ def test_repl_nul_byte_in_a_file_name_is_reported(command, tmp_path, monkeypatch
     repl.command(f"{command} bad\x00name.al")
     assert "cannot" in err.getvalue()
     assert _alive(repl, out)
+
+
+def test_repl_nul_byte_message_shows_no_nul(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    out, err = io.StringIO(), io.StringIO()
+    _repl(out, err).command(":save bad\x00name.al")
+    assert err.getvalue() == "cannot write 'bad\\0name.al': a file name cannot contain a NUL byte\n"
+
+
+def test_repl_save_into_a_named_pipe_keeps_the_pipe(tmp_path):
+    import stat
+    import threading
+
+    fifo = tmp_path / "pipe.al"
+    os.mkfifo(fifo)
+    received: list[bytes] = []
+
+    def read() -> None:
+        with open(fifo, "rb") as pipe:
+            received.append(pipe.read())
+
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
+    out, err = io.StringIO(), io.StringIO()
+    repl = _repl(out, err)
+    repl.run("scalar s; s <- 2;")
+    repl.command(f":save {fifo}")
+    reader.join(timeout=30)
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+    assert received == [b"scalar s; s <- 2;\n"]
+    assert sorted(os.listdir(tmp_path)) == ["pipe.al"]
