@@ -267,12 +267,24 @@ def _follow(model: ArmModel, every: np.ndarray, branch: int, first: np.ndarray, 
     if len(path) == 1:
         return 1
     previous = run[:-1]
-    wrapped, valid = _wrap_many(every[1:], previous[:, None, :], model)
-    distance = np.where(valid, np.sum((wrapped - previous[:, None, :]) ** 2, axis=-1), np.inf)
-    nearest = np.argmin(distance, axis=1)
-    good = (nearest == branch) & valid[:, branch] & np.all(np.abs(wrapped[:, branch] - run[1:]) <= 1e-12, axis=1)
+    own, valid = _wrap_many(every[1:, branch], previous, model)
+    own_distance = np.sum((own - previous) ** 2, axis=-1)
+    # Another branch can only be nearer if even its distance turn for turn is not larger
+    # (wrapping into the limits never brings a candidate nearer than that); only for those
+    # samples is every branch wrapped and compared.
+    revolute = np.array([kind is JointType.REVOLUTE for kind in model.joint_types])
+    step = every[1:] - previous[:, None, :]
+    step = np.abs(np.where(revolute, step - TWO_PI * np.round(step * (1 / TWO_PI)), step))
+    bound = np.sum(step ** 2, axis=-1)
+    bound[:, branch] = np.inf
+    nearest = np.all(~(bound <= own_distance[:, None]), axis=1)  # (NaN candidates are never nearer)
+    for i in np.flatnonzero(~nearest & valid):
+        wrapped, ok = _wrap_many(every[1 + i], previous[i], model)
+        distance = np.where(ok, np.sum((wrapped - previous[i]) ** 2, axis=-1), np.inf)
+        nearest[i] = int(np.argmin(distance)) == branch
+    good = nearest & valid & np.all(np.abs(own - run[1:]) <= 1e-12, axis=1)
     count = 1 + (int(np.argmin(good)) if not good.all() else len(good))
-    out[1:count] = wrapped[:count - 1, branch]
+    out[1:count] = own[:count - 1]
     return count
 
 
@@ -331,11 +343,11 @@ def puma_solutions(model: ArmModel, rots: np.ndarray, positions: np.ndarray) -> 
                 q2 = np.arctan2(v, u) - np.arctan2(b_, a_)
                 r03 = _puma_r03(q1, q2, q3)
                 r36 = np.matmul(r03.transpose(0, 2, 1), rots)  # R03^T R
-                for i_wr, (q4, q5, q6) in enumerate(_zyz_minus(r36)):
-                    index = 4 * i_sh + 2 * i_el + i_wr
-                    q = np.stack([q1, q2, q3, q4, q5, q6], axis=1)
-                    q[~elbow_ok] = np.nan
-                    out[:, index] = q
+                for i_wr, wrist in enumerate(_zyz_minus(r36)):
+                    branch = out[:, 4 * i_sh + 2 * i_el + i_wr]
+                    for j, value in enumerate((q1, q2, q3, *wrist)):
+                        branch[:, j] = value
+                    branch[~elbow_ok] = np.nan
     return out
 
 
