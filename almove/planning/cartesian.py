@@ -160,10 +160,19 @@ def segment_lengths(poses: list[Pose]) -> np.ndarray:
     rotation, each divided by its reference speed."""
     out = []
     for a, b in zip(poses[:-1], poses[1:]):
-        distance = float(np.linalg.norm(b.pos - a.pos))
-        angle = float(np.linalg.norm(rotation_vector(a.rot.T @ b.rot)))
+        distance, angle = pose_step(a, b)
         out.append(max(distance / DEFAULT_LINEAR_SPEED, angle / DEFAULT_ANGULAR_SPEED))
     return np.array(out)
+
+
+STILL = 1e-12  # [m] and [rad]: two poses closer than this are one (a tool that stays where it is)
+
+
+def pose_step(a: Pose, b: Pose) -> tuple[float, float]:
+    """(distance [m], angle [rad]) from pose a to pose b, each 0 below STILL (rounding only)."""
+    distance = float(np.linalg.norm(b.pos - a.pos))
+    angle = float(np.linalg.norm(rotation_vector(a.rot.T @ b.rot)))
+    return (distance if distance >= STILL else 0.0), (angle if angle >= STILL else 0.0)
 
 
 def time_law(profile: Profile, duration: float) -> JointPieces:
@@ -454,6 +463,7 @@ def plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slice
     and if the arm cannot follow it (a limit, a branch switch, out of reach), the other."""
     from ..errors import AlmoveError
 
+    req = _without_repeats(req)
     try:
         return _plan_cartesian_motion(req, ik, kin, base, task_rows)
     except AlmoveError as first:
@@ -463,6 +473,26 @@ def plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slice
             return _plan_cartesian_motion(replace(req, other_way=True), ik, kin, base, task_rows)
         except AlmoveError:
             raise first from None
+
+
+def _without_repeats(req: CartesianRequest) -> CartesianRequest:
+    """Drop path points where the tool already is (the point before them), unless a `where
+    duration` is given there: a line of no length has nothing to blend or time."""
+    if req.circular:
+        return req
+    poses, pinned = req.poses, list(req.pinned or [None] * (len(req.poses) - 1))
+    keep = [0]
+    for i in range(1, len(poses)):
+        if pose_step(poses[keep[-1]], poses[i]) != (0.0, 0.0) or pinned[i - 1] is not None:
+            keep.append(i)
+    if len(keep) == len(poses):
+        return req
+    if len(keep) == 1:
+        keep.append(len(poses) - 1)  # a move to where the tool is: one segment of no motion
+    def kept(items):
+        return tuple(items[i] for i in keep if i < len(items)) if items else items
+    return replace(req, poses=kept(poses), pinned=tuple(pinned[i - 1] for i in keep[1:]) if req.pinned else (),
+                   point_spans=kept(req.point_spans), point_names=kept(req.point_names))
 
 
 def _plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slice):
@@ -483,17 +513,21 @@ def _plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slic
         pinned = np.array([np.nan if p is None else p for p in (req.pinned or [None] * len(nominal))], float)
     if req.speed is not None:
         # The tool's top linear speed is v; rotation keeps its reference angular speed.
-        distances = np.array([float(np.linalg.norm(b.pos - a.pos)) for a, b in zip(poses[:-1], poses[1:])])
+        distances = np.array([pose_step(a, b)[0] for a, b in zip(poses[:-1], poses[1:])])
         if circular:
             distances = np.array([_arc_length(poses, req.span)])
         peak = _PEAK_SPEED.get(req.profile, 1.5) if len(distances) == 1 or req.profile in (
             Profile.CUBIC, Profile.QUINTIC) else 1.0
-        turning = np.array([float(np.linalg.norm(rotation_vector(a.rot.T @ b.rot))) / DEFAULT_ANGULAR_SPEED
-                            for a, b in zip(poses[:-1], poses[1:])])
+        turning = np.array([pose_step(a, b)[1] / DEFAULT_ANGULAR_SPEED for a, b in zip(poses[:-1], poses[1:])])
         if circular:
             turning = np.array([turning.sum()])
         nominal = np.maximum(distances * peak / req.speed, turning)
     free = np.isnan(pinned)
+    for i in np.flatnonzero(~free & (pinned <= 0) & (nominal > 0)):
+        what = req.point_names[i + 1] if i + 1 < len(req.point_names) else f"path point {i + 1}"
+        raise LimitError(f"`where duration = 0 s` gives the tool no time to move {req.between(int(i))}",
+                         req.point_spans[i + 1] if i + 1 < len(req.point_spans) else req.span,
+                         hint=f"give the segment that ends at {what} some time, or leave its duration to the planner")
     durations = np.where(free, nominal, pinned)
     spec = req.duration
     fixed = False

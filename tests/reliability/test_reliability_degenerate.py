@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 import almove
+import almove.errors
 from almove.cli import main
 
 PROGRAMS = Path(__file__).resolve().parents[2] / "programs" / "reliability"
@@ -113,12 +114,8 @@ def test_coincident_via_points_with_each_profile(profile):
     assert_finite(almove.Session().run(source, rate=100.0))
 
 
-# -- defects ---------------------------------------------------------------------------------
+# -- in-place and zero-time Cartesian motions ---------------------------------------------------------------------------------
 
-@pytest.mark.xfail(strict=True, raises=almove.ExecutionError, reason=(
-    "a Cartesian move to where the tool is fails with 'this statement could not be computed "
-    "(ZeroDivisionError: float division by zero)' unless it is the program's first motion (after a "
-    "pause, an in-place move, a joint move, ...), and whenever a via point repeats the start"))
 @pytest.mark.parametrize("source", [
     "pause 1*seconds; move barm to here linearly;",
     "move barm to here; move barm to here linearly;",
@@ -130,26 +127,20 @@ def test_line_to_where_the_tool_is_after_standing_still(source):
     assert_finite(almove.Session().run(source, rate=100.0))
 
 
-@pytest.mark.xfail(strict=True, raises=almove.ExecutionError, reason=(
-    "`move barm to here linearly with duration = 0*seconds` is a LimitError ('the tool has no "
-    "time to move') although the tool does not move (docs/motion.md: a zero duration is an error "
-    "for a path that moves; a move to where the tool already is takes no time)"))
 def test_line_in_place_in_zero_time():
     almove.Session().run("move barm to here linearly with duration = 0*seconds;")
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "the summary of an in-place line at t = 0 reads 'slowed to 0.000 s, 5878623115187611.000x "
-    "the time at the reference tool speed, to keep joint 4 within its acceleration limit'"))
 def test_line_in_place_summary_has_no_slowdown_note():
     lines: list[str] = []
     almove.Session(report=lines.append).run("move barm to here linearly;")
     assert lines and "slowed" not in "".join(lines)
 
 
-@pytest.mark.xfail(strict=True, raises=almove.ExecutionError, reason=(
-    "a Cartesian via point with `where duration = 0*seconds` yields NaN samples, reported as "
-    "CartesianUnreachable 'at [nan, nan, nan] m'"))
-def test_cartesian_via_point_in_zero_time():
+def test_cartesian_via_point_in_zero_time_is_a_limit_error_at_the_via_point():
+    """A segment that moves 5 cm cannot take no time: an error at its via point, not NaN samples."""
     source = "frame g; g <- barm + 5*cm*zhat; move barm to g + 5*cm*zhat via g where duration = 0*seconds linearly;"
-    assert_finite(almove.Session().run(source))
+    with pytest.raises(almove.errors.LimitError) as info:
+        almove.Session().run(source)
+    assert "no time to move from the start to via point 1" in info.value.message
+    assert source[info.value.span.start:info.value.span.end] == "g"
