@@ -65,7 +65,6 @@ class InverseKinematics:
         self.max_iterations = max_iterations
         self.damping = damping
         self.restarts = restarts
-        self._rng = np.random.default_rng(0)
 
     def solve(self, rot: np.ndarray, pos: np.ndarray, near: np.ndarray) -> np.ndarray:
         """The configuration inside the limits, nearest ``near``, whose tool is at the target."""
@@ -122,7 +121,10 @@ class InverseKinematics:
         previous, last = start, 0
         for k in knots:
             try:
-                out[k] = self._numeric(rots[k], positions[k], previous)
+                # From the knot before, moved by one Newton step toward this one, so that the
+                # solve stays on the branch the path is on.
+                out[k] = self._numeric(rots[k], positions[k], self._predict(previous, rots[k], positions[k]),
+                                       near=previous)
             except IKError:
                 for i in range(last + 1 if k else 0, k + 1):  # the first sample since the last knot that fails
                     out[i] = self._sample(rots, positions, i, out[i - 1] if i else start)
@@ -136,7 +138,26 @@ class InverseKinematics:
         for i in np.flatnonzero(~good):
             if i not in knots or i == 0:
                 out[i] = self._sample(rots, positions, i, out[i - 1] if i else start)
+        # A jump between neighbours that the path's own steps do not explain means a knot
+        # landed on another branch: from the knot before it, solve sample by sample.
+        steps = np.max(np.abs(np.diff(np.vstack([start, out]), axis=0)), axis=1)
+        jumps = np.flatnonzero(steps > max(JUMP, 10 * float(np.median(steps))))
+        if len(jumps):
+            first = int(knots[np.searchsorted(knots, jumps[0] - 1, side="right") - 1]) if jumps[0] > 0 else 0
+            for i in range(first, n):
+                out[i] = self._sample(rots, positions, i, out[i - 1] if i else start)
         return out
+
+    def _predict(self, q: np.ndarray, rot: np.ndarray, pos: np.ndarray) -> np.ndarray:
+        """q moved by one damped Newton step toward the target pose (rot, pos)."""
+        rows = self.model.task_space.rows
+        r, p = self.kin.tool_pose(q)
+        error = np.concatenate([pos - p, rotation_vectors((rot @ r.T)[None])[0]])[rows]
+        if not np.all(np.isfinite(error)):
+            return q
+        jac = self.kin.jacobian(q)[rows]
+        step = jac.T @ np.linalg.solve(jac @ jac.T + self.damping ** 2 * np.eye(len(error)), error)
+        return np.clip(q + step, self.model.qmin, self.model.qmax)
 
     def _sample(self, rots, positions, i: int, near: np.ndarray) -> np.ndarray:
         try:
@@ -172,11 +193,16 @@ class InverseKinematics:
         return q, (position_error <= POSITION_TOLERANCE) & (angle_error <= ORIENTATION_TOLERANCE)
 
     # -- damped least squares on Pinocchio
-    def _numeric(self, rot: np.ndarray, pos: np.ndarray, near: np.ndarray) -> np.ndarray:
-        seeds = [near, self.model.home]
+    def _numeric(self, rot: np.ndarray, pos: np.ndarray, seed: np.ndarray, near: np.ndarray | None = None) -> np.ndarray:
+        """Damped least squares from ``seed`` (then from home, then from fixed random
+        configurations), the result shifted by whole turns as near ``near`` (default: the seed)
+        as the limits allow."""
+        near = seed if near is None else near
+        seeds = [seed, near, self.model.home]
         lo, hi = self.model.qmin, self.model.qmax
+        rng = np.random.default_rng(0)  # the same restarts for every target: a solve does not depend on the ones before
         for _ in range(self.restarts):
-            seeds.append(self._rng.uniform(lo, hi))
+            seeds.append(rng.uniform(lo, hi))
         best_q, best_err = near, (math.inf, math.inf)
         for seed in seeds:
             q, err = self._dls(rot, pos, np.clip(seed, lo, hi))
@@ -218,6 +244,7 @@ class InverseKinematics:
 TRACK_WINDOW = 512  # samples followed on one branch at a time
 KNOT_STRIDE = 25  # numeric IK along a path: samples solved one after another, the rest in batches
 NEWTON_STEPS = 6
+JUMP = 0.1  # [rad or m]: a step between samples at least this large, and ten times the usual, is a jump
 
 
 def rotation_vectors(rots: np.ndarray) -> np.ndarray:

@@ -105,7 +105,10 @@ def polynomial_ranges(coeffs: np.ndarray, lengths: np.ndarray) -> tuple[np.ndarr
     degree at once."""
     K = len(coeffs)
     slope = _derivative(coeffs)
-    degree = _degree(slope)
+    # The derivative's degree for its roots: terms that change it by less than a part in 1e15
+    # over the piece are rounding (they cannot move an extreme's value by more than that).
+    powers = np.abs(slope) * np.maximum(lengths, 1e-300)[:, None] ** np.arange(NCOEF)
+    degree = _degree(np.where(powers > 1e-15 * powers.max(axis=1, keepdims=True), slope, 0.0))
     roots = np.full((K, DEGREE - 1), np.nan)
     with np.errstate(divide="ignore", invalid="ignore"):
         linear = degree == 1
@@ -116,8 +119,9 @@ def polynomial_ranges(coeffs: np.ndarray, lengths: np.ndarray) -> tuple[np.ndarr
             # A discriminant below zero by rounding only still gives a candidate (its real part):
             # evaluating p at an extra point can never overstate its range.
             root = np.sqrt(np.maximum(c1 * c1 - 4 * c2 * c0, 0.0))
-            roots[quadratic, 0] = (-c1 + root) / (2 * c2)
-            roots[quadratic, 1] = (-c1 - root) / (2 * c2)
+            half = -0.5 * (c1 + np.where(c1 < 0, -root, root))  # no cancellation (Numerical Recipes 5.6)
+            roots[quadratic, 0] = half / c2
+            roots[quadratic, 1] = np.where(half != 0, c0 / half, 0.0)
         for d in np.unique(degree[degree > 2]):
             rows = np.flatnonzero(degree == d)
             c = slope[rows]
