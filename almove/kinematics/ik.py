@@ -403,13 +403,13 @@ def _zyz_minus(r: np.ndarray):
     sb = np.hypot(r[:, 0, 2], r[:, 1, 2])
     b = np.arctan2(sb, r[:, 2, 2])
     a = np.where(sb < 1e-12, 0.0, np.arctan2(r[:, 1, 2], r[:, 0, 2]))
-    for q4, minus_q5 in ((a, b), (a + math.pi, -b)):
-        c4, s4 = np.cos(q4), np.sin(q4)
-        cb, sbeta = np.cos(minus_q5), np.sin(minus_q5)
-        # rows 0 and 1 of M = Ry(-q5)^T Rz(q4)^T R give cos and sin of q6
-        rz_t_r0 = c4 * r[:, 0, 0] + s4 * r[:, 1, 0]  # (Rz^T R)[0, 0]
-        rz_t_r1 = -s4 * r[:, 0, 0] + c4 * r[:, 1, 0]  # (Rz^T R)[1, 0]
-        rz_t_r2 = r[:, 2, 0]  # (Rz^T R)[2, 0]
-        m00 = cb * rz_t_r0 - sbeta * rz_t_r2
-        m10 = rz_t_r1
-        yield q4, -minus_q5, np.arctan2(m10, m00)
+    c4, s4 = np.cos(a), np.sin(a)
+    cb, sbeta = np.cos(b), np.sin(b)
+    # rows 0 and 1 of M = Ry(-q5)^T Rz(q4)^T R give cos and sin of q6
+    rz_t_r0 = c4 * r[:, 0, 0] + s4 * r[:, 1, 0]  # (Rz^T R)[0, 0]
+    rz_t_r1 = -s4 * r[:, 0, 0] + c4 * r[:, 1, 0]  # (Rz^T R)[1, 0]
+    m00 = cb * rz_t_r0 - sbeta * r[:, 2, 0]
+    m10 = rz_t_r1
+    yield a, -b, np.arctan2(m10, m00)
+    # The other wrist, q4 + pi and -q5: cos and sin of q4 change sign, and so do both of M's entries.
+    yield a + math.pi, b, np.arctan2(-m10, -m00)
