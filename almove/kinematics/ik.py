@@ -92,18 +92,22 @@ class InverseKinematics:
         out = np.empty((len(positions), self.model.dof))
         previous = np.asarray(start, dtype=float)
         if self.model.closed_form == "puma":
-            every = puma_solutions(self.model, rots, positions)  # all branches, all poses at once
             i = 0
             while i < len(positions):
-                best = _nearest_valid(self.model, every[i], previous)
+                every = puma_solutions(self.model, rots[i:i + 1], positions[i:i + 1])[0]
+                best = _nearest_valid(self.model, every, previous)
                 if best is None:
                     error = self._failure(rots[i], positions[i], previous, "the target is out of reach")
                     error.index = i
                     raise error
                 # Along the path the same branch usually stays the nearest: follow it as far as
                 # it provably does, all those samples at once, then choose again.
-                branch = _branch_of(self.model, every[i], best)
-                count = _follow(self.model, every[i:i + TRACK_WINDOW], branch, best, out[i:])
+                branch = _branch_of(self.model, every, best)
+                window = slice(i, i + TRACK_WINDOW)
+                arm = puma_arm(rots[window], positions[window], branch // 4, (branch // 2) % 2)
+                count = _follow(self.model, arm, branch, best, out[i:],
+                                lambda k, i=i: puma_solutions(self.model, rots[i + k:i + k + 1],
+                                                              positions[i + k:i + k + 1])[0])
                 previous = out[i + count - 1]
                 i += count
             return out
@@ -281,12 +285,15 @@ def _branch_of(model: ArmModel, candidates: np.ndarray, chosen: np.ndarray) -> i
     return int(np.argmin(np.where(valid, np.sum((wrapped - chosen) ** 2, axis=-1), np.inf)))
 
 
-def _follow(model: ArmModel, every: np.ndarray, branch: int, first: np.ndarray, out: np.ndarray) -> int:
+def _follow(model: ArmModel, arm, branch: int, first: np.ndarray, out: np.ndarray, candidates_at) -> int:
     """Write into ``out`` the samples (from the first, which is ``first``) for which following
-    ``branch`` gives what choosing the nearest valid solution one sample after another would:
-    each sample's branch value, wrapped near the one before, is the nearest valid candidate.
-    Returns how many (at least one)."""
-    path = every[:, branch]
+    ``branch`` of the PUMA's closed form gives what choosing the nearest valid solution one
+    sample after another would: each sample's branch value, wrapped near the one before, is the
+    nearest valid candidate. ``arm`` is puma_arm's answer for the branch's shoulder and elbow;
+    ``candidates_at(k)`` all eight solutions at sample k, for the samples where the other
+    branches cannot be ruled out cheaply. Returns how many samples (at least one)."""
+    both, other_q1, other_q3 = arm
+    path, flipped = both[:, branch % 2], both[:, 1 - branch % 2]
     # The branch's values made continuous, starting from ``first`` (a whole-turn shift of it).
     run = np.where(np.isfinite(path), path, 0.0)
     run = np.unwrap(run, axis=0) + (first - run[0])
@@ -294,21 +301,22 @@ def _follow(model: ArmModel, every: np.ndarray, branch: int, first: np.ndarray, 
     if len(path) == 1:
         return 1
     previous = run[:-1]
-    own, valid = _wrap_many(every[1:, branch], previous, model)
+    own, valid = _wrap_many(path[1:], previous, model)
     own_distance = np.sum((own - previous) ** 2, axis=-1)
-    # Another branch can only be nearer if even its distance turn for turn is not larger
-    # (wrapping into the limits never brings a candidate nearer than that); only for those
-    # samples is every branch wrapped and compared.
-    revolute = np.array([kind is JointType.REVOLUTE for kind in model.joint_types])
-    step = every[1:] - previous[:, None, :]
-    step = np.abs(np.where(revolute, step - TWO_PI * np.round(step * (1 / TWO_PI)), step))
-    bound = np.sum(step ** 2, axis=-1)
-    bound[:, branch] = np.inf
-    nearest = np.all(~(bound <= own_distance[:, None]), axis=1)  # (NaN candidates are never nearer)
-    for i in np.flatnonzero(~nearest & valid):
-        wrapped, ok = _wrap_many(every[1 + i], previous[i], model)
-        distance = np.where(ok, np.sum((wrapped - previous[i]) ** 2, axis=-1), np.inf)
-        nearest[i] = int(np.argmin(distance)) == branch
+
+    def turns(x):  # |x| up to whole turns: wrapping into the limits never brings an angle nearer
+        return np.abs(x - TWO_PI * np.round(x * (1 / TWO_PI)))
+
+    # Lower bounds of how near the other seven branches can be: the other wrist in full, the other
+    # elbow by q3 alone, the other shoulder by q1 alone (a branch that does not reach: never).
+    bound = np.fmin(np.fmin(np.sum(turns(flipped[1:] - previous) ** 2, axis=-1),
+                            turns(other_q3[1:] - previous[:, 2]) ** 2),
+                    turns(other_q1[1:] - previous[:, 0]) ** 2)
+    nearest = ~(bound <= own_distance)  # (NaN: no other branch reaches)
+    for k in np.flatnonzero(~nearest & valid):
+        wrapped, ok = _wrap_many(candidates_at(k + 1), previous[k], model)
+        distance = np.where(ok, np.sum((wrapped - previous[k]) ** 2, axis=-1), np.inf)
+        nearest[k] = int(np.argmin(distance)) == branch
     good = nearest & valid & np.all(np.abs(own - run[1:]) <= 1e-12, axis=1)
     count = 1 + (int(np.argmin(good)) if not good.all() else len(good))
     out[1:count] = own[:count - 1]
@@ -343,11 +351,25 @@ def puma_solutions(model: ArmModel, rots: np.ndarray, positions: np.ndarray) -> 
     - q2 from the direction to the wrist centre in the arm's plane,
     - q4, q5, q6 from R36 = R03^T R = Rz(q4) Ry(-q5) Rz(q6) (two wrist branches).
     """
-    d1, a2, d3, a3, d4 = 0.67183, 0.4318, 0.15005, 0.0203, 0.4318
     rots = np.asarray(rots, dtype=float)
     positions = np.asarray(positions, dtype=float)
+    out = np.full((len(positions), 8, 6), np.nan)
+    for shoulder in (0, 1):
+        for elbow in (0, 1):
+            both, _, _ = puma_arm(rots, positions, shoulder, elbow)
+            out[:, 4 * shoulder + 2 * elbow:4 * shoulder + 2 * elbow + 2] = both
+    return out
+
+
+PUMA = dict(d1=0.67183, a2=0.4318, d3=0.15005, a3=0.0203, d4=0.4318)  # [m], Robotics Toolbox's Puma560
+
+
+def puma_arm(rots: np.ndarray, positions: np.ndarray, shoulder: int, elbow: int):
+    """One shoulder and elbow branch of the PUMA's closed form for N poses: (its two wrist
+    solutions N x 2 x 6, NaN where the branch does not reach; q1 of the other shoulder; q3 of
+    the other elbow), the last two for bounding how near those branches can be."""
+    d1, a2, d3, a3, d4 = (PUMA[k] for k in ("d1", "a2", "d3", "a3", "d4"))
     n = len(positions)
-    out = np.full((n, 8, 6), np.nan)
     px, py, pz = positions[:, 0], positions[:, 1], positions[:, 2] - d1
     r = np.hypot(px, py)
     phi = np.arctan2(py, px)
@@ -356,26 +378,25 @@ def puma_solutions(model: ArmModel, rots: np.ndarray, positions: np.ndarray) -> 
         shoulder_ok = r >= d3 * (1 - 1e-12)
         rho = math.hypot(a3, d4)
         beta = math.atan2(d4, a3)
-        for i_sh, q1 in enumerate((phi + s, phi + math.pi - s)):
-            c1, s1 = np.cos(q1), np.sin(q1)
-            u = c1 * px + s1 * py
-            v = pz
-            k = (u * u + v * v - a2 * a2 - a3 * a3 - d4 * d4) / (2 * a2)
-            elbow_ok = shoulder_ok & (np.abs(k) <= rho * (1 + 1e-12))
-            gamma = np.arccos(np.clip(k / rho, -1.0, 1.0))
-            for i_el, q3 in enumerate((gamma - beta, -gamma - beta)):
-                c3, s3 = np.cos(q3), np.sin(q3)
-                a_ = a2 + a3 * c3 - d4 * s3
-                b_ = a3 * s3 + d4 * c3
-                q2 = np.arctan2(v, u) - np.arctan2(b_, a_)
-                r03 = _puma_r03(q1, q2, q3)
-                r36 = np.matmul(r03.transpose(0, 2, 1), rots)  # R03^T R
-                for i_wr, wrist in enumerate(_zyz_minus(r36)):
-                    branch = out[:, 4 * i_sh + 2 * i_el + i_wr]
-                    for j, value in enumerate((q1, q2, q3, *wrist)):
-                        branch[:, j] = value
-                    branch[~elbow_ok] = np.nan
-    return out
+        q1s = (phi + s, phi + math.pi - s)
+        q1 = q1s[shoulder]
+        c1, s1 = np.cos(q1), np.sin(q1)
+        u = c1 * px + s1 * py
+        v = pz
+        k = (u * u + v * v - a2 * a2 - a3 * a3 - d4 * d4) / (2 * a2)
+        elbow_ok = shoulder_ok & (np.abs(k) <= rho * (1 + 1e-12))
+        gamma = np.arccos(np.clip(k / rho, -1.0, 1.0))
+        q3s = (gamma - beta, -gamma - beta)
+        q3 = q3s[elbow]
+        c3, s3 = np.cos(q3), np.sin(q3)
+        q2 = np.arctan2(v, u) - np.arctan2(a3 * s3 + d4 * c3, a2 + a3 * c3 - d4 * s3)
+        r36 = np.matmul(_puma_r03(q1, q2, q3).transpose(0, 2, 1), rots)  # R03^T R
+        out = np.empty((n, 2, 6))
+        for i_wr, wrist in enumerate(_zyz_minus(r36)):
+            for j, value in enumerate((q1, q2, q3, *wrist)):
+                out[:, i_wr, j] = value
+        out[~elbow_ok] = np.nan
+    return out, np.where(shoulder_ok, q1s[1 - shoulder], np.nan), np.where(elbow_ok, q3s[1 - elbow], np.nan)
 
 
 def _puma_r03(q1, q2, q3) -> np.ndarray:
