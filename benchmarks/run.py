@@ -2,7 +2,7 @@
 
     python benchmarks/run.py            # the peers come from the `peers` extra: pip install '.[peers]'
 
-Each time is the best of a few repetitions in this process; almove is always driven through its
+Each time is the best of a few repetitions in this process, after one untimed warm-up; almove is always driven through its
 public API, ``almove.Session().run(...)``, so parsing, checking and planning are included. What
 is measured (benchmarks/README.md says why each is set up this way):
 
@@ -45,9 +45,10 @@ VIAS = np.radians([[10, 50, -150, 10, 40, 10], [20, 60, -140, 20, 30, 20], [30, 
                    [10, 45, -180, 0, 45, 0]])
 
 
-def best(fn, repeats: int = 3):
-    """(the shortest of ``repeats`` wall times [s], the last result)."""
-    times, value = [], None
+def best(fn, repeats: int = 5):
+    """(the shortest of ``repeats`` wall times [s], the last result), after one untimed call
+    that warms caches and lazy imports up (for almove and the peers alike)."""
+    times, value = [], fn()
     for _ in range(repeats):
         start = time.perf_counter()
         value = fn()

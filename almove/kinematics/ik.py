@@ -245,7 +245,7 @@ class InverseKinematics:
         return IKError.for_target(self.model.name, pos, err, reason)
 
 
-TRACK_WINDOW = 512  # samples followed on one branch at a time
+TRACK_WINDOW = 4096  # samples followed on one branch at a time
 KNOT_STRIDE = 25  # numeric IK along a path: samples solved one after another, the rest in batches
 NEWTON_STEPS = 6
 JUMP = 0.1  # [rad or m]: a step between samples at least this large, and ten times the usual, is a jump

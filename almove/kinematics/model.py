@@ -200,7 +200,10 @@ class Kinematics:
         out = np.zeros((len(qs), 6, len(axes)))
         for j, (_, _, revolute) in enumerate(chain[0]):
             if revolute:
-                out[:, :3, j] = np.cross(axes[j], tool - origins[j])
+                z, r = axes[j], tool - origins[j]
+                out[:, 0, j] = z[:, 1] * r[:, 2] - z[:, 2] * r[:, 1]  # z x r
+                out[:, 1, j] = z[:, 2] * r[:, 0] - z[:, 0] * r[:, 2]
+                out[:, 2, j] = z[:, 0] * r[:, 1] - z[:, 1] * r[:, 0]
                 out[:, 3:, j] = axes[j]
             else:
                 out[:, :3, j] = axes[j]
