@@ -353,21 +353,21 @@ def puma_solutions(model: ArmModel, rots: np.ndarray, positions: np.ndarray) -> 
     """
     rots = np.asarray(rots, dtype=float)
     positions = np.asarray(positions, dtype=float)
-    out = np.full((len(positions), 8, 6), np.nan)
-    for shoulder in (0, 1):
-        for elbow in (0, 1):
-            both, _, _ = puma_arm(rots, positions, shoulder, elbow)
-            out[:, 4 * shoulder + 2 * elbow:4 * shoulder + 2 * elbow + 2] = both
-    return out
+    n = len(positions)
+    # The four shoulder and elbow branches as one batch of 4n poses (one pass of numpy calls).
+    shoulder, elbow = np.repeat([0, 0, 1, 1], n), np.repeat([0, 1, 0, 1], n)
+    both, _, _ = puma_arm(np.tile(rots, (4, 1, 1)), np.tile(positions, (4, 1)), shoulder, elbow)
+    return both.reshape(4, n, 2, 6).transpose(1, 0, 2, 3).reshape(n, 8, 6)
 
 
 PUMA = dict(d1=0.67183, a2=0.4318, d3=0.15005, a3=0.0203, d4=0.4318)  # [m], Robotics Toolbox's Puma560
 
 
-def puma_arm(rots: np.ndarray, positions: np.ndarray, shoulder: int, elbow: int):
-    """One shoulder and elbow branch of the PUMA's closed form for N poses: (its two wrist
-    solutions N x 2 x 6, NaN where the branch does not reach; q1 of the other shoulder; q3 of
-    the other elbow), the last two for bounding how near those branches can be."""
+def puma_arm(rots: np.ndarray, positions: np.ndarray, shoulder, elbow):
+    """One shoulder and elbow branch (0 or 1 each, or one per pose) of the PUMA's closed form
+    for N poses: (its two wrist solutions N x 2 x 6, NaN where the branch does not reach; q1 of
+    the other shoulder; q3 of the other elbow), the last two for bounding how near those
+    branches can be."""
     d1, a2, d3, a3, d4 = (PUMA[k] for k in ("d1", "a2", "d3", "a3", "d4"))
     n = len(positions)
     px, py, pz = positions[:, 0], positions[:, 1], positions[:, 2] - d1
@@ -378,16 +378,16 @@ def puma_arm(rots: np.ndarray, positions: np.ndarray, shoulder: int, elbow: int)
         shoulder_ok = r >= d3 * (1 - 1e-12)
         rho = math.hypot(a3, d4)
         beta = math.atan2(d4, a3)
-        q1s = (phi + s, phi + math.pi - s)
-        q1 = q1s[shoulder]
+        right, left = phi + s, phi + math.pi - s
+        q1, other_q1 = np.where(shoulder == 0, right, left), np.where(shoulder == 0, left, right)
         c1, s1 = np.cos(q1), np.sin(q1)
         u = c1 * px + s1 * py
         v = pz
         k = (u * u + v * v - a2 * a2 - a3 * a3 - d4 * d4) / (2 * a2)
         elbow_ok = shoulder_ok & (np.abs(k) <= rho * (1 + 1e-12))
         gamma = np.arccos(np.clip(k / rho, -1.0, 1.0))
-        q3s = (gamma - beta, -gamma - beta)
-        q3 = q3s[elbow]
+        up, down = gamma - beta, -gamma - beta
+        q3, other_q3 = np.where(elbow == 0, up, down), np.where(elbow == 0, down, up)
         c3, s3 = np.cos(q3), np.sin(q3)
         q2 = np.arctan2(v, u) - np.arctan2(a3 * s3 + d4 * c3, a2 + a3 * c3 - d4 * s3)
         r36 = np.matmul(_puma_r03(q1, q2, q3).transpose(0, 2, 1), rots)  # R03^T R
@@ -396,7 +396,7 @@ def puma_arm(rots: np.ndarray, positions: np.ndarray, shoulder: int, elbow: int)
             for j, value in enumerate((q1, q2, q3, *wrist)):
                 out[:, i_wr, j] = value
         out[~elbow_ok] = np.nan
-    return out, np.where(shoulder_ok, q1s[1 - shoulder], np.nan), np.where(elbow_ok, q3s[1 - elbow], np.nan)
+    return out, np.where(shoulder_ok, other_q1, np.nan), np.where(elbow_ok, other_q3, np.nan)
 
 
 def _puma_r03(q1, q2, q3) -> np.ndarray:
