@@ -27,20 +27,8 @@ TWO_PI = 2.0 * math.pi
 def wrap_into_limits(q: np.ndarray, near: np.ndarray, model: ArmModel) -> np.ndarray | None:
     """Shift each revolute joint of ``q`` by whole turns to lie inside the limits and as
     near ``near`` as possible; None if some joint cannot be brought inside."""
-    out = np.array(q, dtype=float)
-    slack = 1e-9 * np.maximum(1.0, model.qmax - model.qmin)
-    for j, kind in enumerate(model.joint_types):
-        lo, hi = model.qmin[j] - slack[j], model.qmax[j] + slack[j]
-        if kind is JointType.REVOLUTE:
-            # The whole turns k that put q + 2 pi k inside [lo, hi]; take the one nearest `near`.
-            k_lo, k_hi = math.ceil((lo - out[j]) / TWO_PI), math.floor((hi - out[j]) / TWO_PI)
-            if k_lo > k_hi:
-                return None
-            k = min(max(round((near[j] - out[j]) / TWO_PI), k_lo), k_hi)
-            out[j] += TWO_PI * k
-        elif not lo <= out[j] <= hi:
-            return None
-    return out
+    wrapped, inside = _wrap_many(np.asarray(q, dtype=float), np.asarray(near, dtype=float), model)
+    return wrapped if inside else None
 
 
 def residual(kin: Kinematics, q: np.ndarray, rot: np.ndarray, pos: np.ndarray) -> tuple[float, float]:
@@ -95,14 +83,13 @@ class InverseKinematics:
             i = 0
             while i < len(positions):
                 every = puma_solutions(self.model, rots[i:i + 1], positions[i:i + 1])[0]
-                best = _nearest_valid(self.model, every, previous)
-                if best is None:
+                branch, best = _nearest(self.model, every, previous)
+                if branch is None:
                     error = self._failure(rots[i], positions[i], previous, "the target is out of reach")
                     error.index = i
                     raise error
                 # Along the path the same branch usually stays the nearest: follow it as far as
                 # it provably does, all those samples at once, then choose again.
-                branch = _branch_of(self.model, every, best)
                 window = slice(i, i + TRACK_WINDOW)
                 arm = puma_arm(rots[window], positions[window], branch // 4, (branch // 2) % 2)
                 count = _follow(self.model, arm, branch, best, out[i:],
@@ -267,7 +254,8 @@ def rotation_vectors(rots: np.ndarray) -> np.ndarray:
 
 def _wrap_many(q: np.ndarray, near: np.ndarray, model: ArmModel) -> tuple[np.ndarray, np.ndarray]:
     """wrap_into_limits for arrays (..., dof) at once: (the wrapped values, whether each row
-    could be brought inside the limits and is finite)."""
+    could be brought inside the limits and is finite). For a revolute joint, the whole turns k
+    that put q + 2 pi k inside the limits, the one nearest ``near``."""
     slack = 1e-9 * np.maximum(1.0, model.qmax - model.qmin)
     lo, hi = model.qmin - slack, model.qmax + slack
     revolute = np.array([kind is JointType.REVOLUTE for kind in model.joint_types])
@@ -279,10 +267,18 @@ def _wrap_many(q: np.ndarray, near: np.ndarray, model: ArmModel) -> tuple[np.nda
     return wrapped, np.all(inside & np.isfinite(q), axis=-1)
 
 
-def _branch_of(model: ArmModel, candidates: np.ndarray, chosen: np.ndarray) -> int:
-    """Which candidate (branch) ``chosen`` came from."""
-    wrapped, valid = _wrap_many(candidates, chosen[None, :], model)
-    return int(np.argmin(np.where(valid, np.sum((wrapped - chosen) ** 2, axis=-1), np.inf)))
+def _nearest(model: ArmModel, candidates: np.ndarray, near: np.ndarray) -> tuple[int | None, np.ndarray]:
+    """(which of the candidates (rows), wrapped into the limits, is nearest ``near``, or None if
+    none can be brought inside; that candidate wrapped)."""
+    wrapped, valid = _wrap_many(candidates, near[None, :], model)
+    distance = np.where(valid, np.sum((wrapped - near) ** 2, axis=-1), np.inf)
+    index = int(np.argmin(distance))
+    return (index if np.isfinite(distance[index]) else None), wrapped[index]
+
+
+def _nearest_valid(model: ArmModel, candidates: np.ndarray, near: np.ndarray) -> np.ndarray | None:
+    index, wrapped = _nearest(model, candidates, near)
+    return None if index is None else wrapped
 
 
 def _follow(model: ArmModel, arm, branch: int, first: np.ndarray, out: np.ndarray, candidates_at) -> int:
@@ -314,27 +310,11 @@ def _follow(model: ArmModel, arm, branch: int, first: np.ndarray, out: np.ndarra
                     turns(other_q1[1:] - previous[:, 0]) ** 2)
     nearest = ~(bound <= own_distance)  # (NaN: no other branch reaches)
     for k in np.flatnonzero(~nearest & valid):
-        wrapped, ok = _wrap_many(candidates_at(k + 1), previous[k], model)
-        distance = np.where(ok, np.sum((wrapped - previous[k]) ** 2, axis=-1), np.inf)
-        nearest[k] = int(np.argmin(distance)) == branch
+        nearest[k] = _nearest(model, candidates_at(k + 1), previous[k])[0] == branch
     good = nearest & valid & np.all(np.abs(own - run[1:]) <= 1e-12, axis=1)
     count = 1 + (int(np.argmin(good)) if not good.all() else len(good))
     out[1:count] = own[:count - 1]
     return count
-
-
-def _nearest_valid(model: ArmModel, candidates: np.ndarray, near: np.ndarray) -> np.ndarray | None:
-    best, best_distance = None, math.inf
-    for q in candidates:
-        if not np.all(np.isfinite(q)):
-            continue
-        wrapped = wrap_into_limits(q, near, model)
-        if wrapped is None:
-            continue
-        distance = float(np.sum((wrapped - near) ** 2))
-        if distance < best_distance:
-            best, best_distance = wrapped, distance
-    return best
 
 
 # --- the PUMA 560's closed form --------------------------------------------------------------

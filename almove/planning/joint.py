@@ -75,12 +75,10 @@ def plan_joint_motion(req: JointMotionRequest) -> Motion:
                 raise
             # Times balanced for speed bent the path past a position limit: the proportional
             # split may not.
-    if not (fixed and req.segments > 1):
-        return _planned(req, durations, fixed)
     try:
         return _planned(req, durations, fixed)
     except LimitError as e:
-        if e.suggestion is None:
+        if not (fixed and req.segments > 1) or e.suggestion is None:
             raise
         # The split in proportion to the minimum times breaks a limit: the segment times of the
         # minimum-time motion, scaled to the duration asked, may not (they fit for any duration
@@ -280,10 +278,8 @@ def _segment_needs(req: JointMotionRequest, built: _Built) -> np.ndarray:
     acceleration (relative to the limits) just meets its limit."""
     flat = _Flat.of(built)
     need = np.zeros(len(built.segments))
-    for order, bounds in ((1, req.limits.vmax), (2, req.limits.amax)):
-        peak, _ = flat.peaks(order)
-        ratio = peak / bounds[flat.joint]
-        np.maximum.at(need, flat.segment, ratio if order == 1 else np.sqrt(ratio))
+    for _, piece_need, _, _, _ in _piece_needs(req, flat):
+        np.maximum.at(need, flat.segment, piece_need)
     return need
 
 
@@ -406,25 +402,23 @@ def _excess(req: JointMotionRequest, built: _Built) -> tuple[float, _Violation |
         accel = float((req.limits.amax if req.blend is None else req.blend)[e.joint])
         factor = max(e.factor, 1.0 + 1e-6)  # blends that do not fit never pass as fitting
         return factor, _Violation(e.joint, req.t0, accel * factor ** 2, accel, "acceleration")
-    needs = _needs(req, _Flat.of(built))
-    worst = max(needs, key=lambda n: n[0])
-    factor, k, peak, when, bound, name, joint = worst
-    if factor <= 1.0:
-        return 1.0, None
-    return factor, _Violation(joint, when, peak, bound, name)
+    flat = _Flat.of(built)
+    factor, worst = 1.0, None
+    for name, need, peak, when, bound in _piece_needs(req, flat):
+        k = int(np.argmax(need))
+        if need[k] > factor:
+            factor = float(need[k])
+            worst = _Violation(int(flat.joint[k]), float(when[k]), float(peak[k]), float(bound[k]), name)
+    return factor, worst
 
 
-def _needs(req: JointMotionRequest, flat: _Flat) -> list[tuple]:
-    """Per limit kind, (stretch factor, piece, peak, time, bound, kind, joint) of the piece that
-    needs the most: velocity scales as 1/stretch, acceleration as 1/stretch^2."""
-    out = []
+def _piece_needs(req: JointMotionRequest, flat: _Flat):
+    """Per limit kind: (kind, the factor each piece's time must be scaled by to just meet it,
+    the peak, its time, the bound). Velocity scales as 1/stretch, acceleration as 1/stretch^2."""
     for order, bounds, name in ((1, req.limits.vmax, "velocity"), (2, req.limits.amax, "acceleration")):
         peak, when = flat.peaks(order)
         bound = bounds[flat.joint]
-        need = peak / bound if order == 1 else np.sqrt(peak / bound)
-        k = int(np.argmax(need))
-        out.append((float(need[k]), k, float(peak[k]), float(when[k]), float(bound[k]), name, int(flat.joint[k])))
-    return out
+        yield name, (peak / bound if order == 1 else np.sqrt(peak / bound)), peak, when, bound
 
 
 def _limit_error(req: JointMotionRequest, v: _Violation, suggestion: float) -> LimitError:

@@ -241,7 +241,8 @@ def _sorted_evaluation(fill, t: np.ndarray, dof: int) -> tuple[np.ndarray, np.nd
 
 
 class _Ends:
-    """The end states of a segment, from its own ``at``."""
+    """The end states of a segment: q (order 0) or qd (order 1) at its start or end, from its
+    own ``at`` unless it knows them more directly."""
 
     t0: float
     duration: float
@@ -250,21 +251,24 @@ class _Ends:
     def t1(self) -> float:
         return self.t0 + self.duration
 
+    def _end(self, order: int, end: bool) -> np.ndarray:
+        return self.at(self.t1 if end else self.t0)[order][0]
+
     @property
     def q0(self) -> np.ndarray:
-        return self.at(self.t0)[0][0]
+        return self._end(0, False)
 
     @property
     def q1(self) -> np.ndarray:
-        return self.at(self.t1)[0][0]
+        return self._end(0, True)
 
     @property
     def qd0(self) -> np.ndarray:
-        return self.at(self.t0)[1][0]
+        return self._end(1, False)
 
     @property
     def qd1(self) -> np.ndarray:
-        return self.at(self.t1)[1][0]
+        return self._end(1, True)
 
 
 @dataclass(frozen=True, eq=False)
@@ -298,22 +302,6 @@ class Segment(_Ends):
             s = self.duration - p.starts[-1] if end else 0.0
             out[j] = np.polynomial.polynomial.polyval(s, c)
         return out
-
-    @property
-    def q0(self) -> np.ndarray:
-        return self._end(0, False)
-
-    @property
-    def q1(self) -> np.ndarray:
-        return self._end(0, True)
-
-    @property
-    def qd0(self) -> np.ndarray:
-        return self._end(1, False)
-
-    @property
-    def qd1(self) -> np.ndarray:
-        return self._end(1, True)
 
     def fill(self, t: np.ndarray, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> None:
         """q, qd, qdd at the sorted program times t (clipped to the segment), in place."""
