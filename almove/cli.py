@@ -16,8 +16,8 @@ from typing import TextIO
 
 from . import __version__
 from .errors import EXIT_NOINPUT, EXIT_OK, EXIT_USAGE, AlmoveError, render_diagnostic
+from .interp import DEFAULT_MAX_STEPS
 
-DEFAULT_MAX_STEPS = 1_000_000
 EXIT_CANTCREAT = 73  # sysexits EX_CANTCREAT: an output file cannot be written
 
 

@@ -105,6 +105,16 @@ def test_check_does_not_run_and_reports_each_file(program):
     assert "unknown name 'nosuch'" in result.stderr
 
 
+def test_check_loads_neither_numpy_nor_pinocchio():
+    """`almove check` imports only what checking needs (its start-up time is measured by the
+    benchmark): built-in models are known from their catalog, not built."""
+    tour = Path(__file__).resolve().parent.parent / "programs" / "tour.al"
+    script = ("import sys; from almove.cli import main; code = main(['check', sys.argv[1]]); "
+              "print(code, sorted(m for m in ('numpy', 'pinocchio', 'lark') if m in sys.modules))")
+    result = subprocess.run([sys.executable, "-c", script, str(tour)], capture_output=True, text=True, timeout=120)
+    assert result.stdout.splitlines()[-1] == "0 ['lark']", result.stdout + result.stderr
+
+
 def test_a_clause_that_cannot_apply_is_a_clear_static_error(program):
     path = program("move barm to station with speed = 1*m/seconds;")
     result = almove("run", str(path))

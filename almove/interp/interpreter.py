@@ -32,10 +32,11 @@ from ..values.quantities import (NILROT, NILTRANS, STATION, DimensionFault, Even
                                  Scalar, Trans, ValueFault, Vector)
 from ..values.units import UNIT_WORDS
 from .affixment import Affixments, AffixmentFault, Cell
-from .arms import Arm, HandRef, ModelCatalog
+from .arms import Arm, HandRef
+from . import DEFAULT_MAX_STEPS
+from .models import ModelCatalog
 from .motion import cartesian_request, request as motion_request
 
-DEFAULT_MAX_STEPS = 1_000_000
 #: The samples a session records in all (motions, pauses and hand movements at the path-update
 #: rate): about 200 bytes each per arm, so a run stays within a few gigabytes of memory.
 MAX_SAMPLES = 10_000_000

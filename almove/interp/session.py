@@ -7,23 +7,26 @@ input after another.
 
 from __future__ import annotations
 
+import functools
 import math
 import sys
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from ..errors import AlmoveError, ArithmeticFault, ExecutionError, ParseError
 from ..lang import ast
 from ..lang.checker import Checker
 from ..lang.parser import parse
-from ..execution.trajectory import Trajectory
-from ..planning.plan import Plan
-from .arms import ModelCatalog
-from .interpreter import DEFAULT_MAX_STEPS, Interpreter
+from . import DEFAULT_MAX_STEPS
+from .models import ModelCatalog
+
+if TYPE_CHECKING:
+    from ..execution.trajectory import Trajectory
+    from ..planning.plan import Plan
+    from .interpreter import Interpreter
 
 DEFAULT_RATE = 100.0  # [Hz], the path-update rate
 #: [Hz] the highest path-update rate: samples a microsecond apart are far finer than any
@@ -32,13 +35,19 @@ MAX_RATE = 1_000_000.0
 DEFAULT_ROBOT = "puma560"
 
 
+def _no_motions() -> Plan:
+    from ..planning.plan import Plan
+
+    return Plan()
+
+
 @dataclass
 class Result:
     """What a run did: ``output`` (what the program printed), ``plan`` (the motions it planned)
     and ``trajectories`` (per arm name: t, q, qd, qdd, tool, hand as numpy arrays)."""
 
     output: str
-    plan: Plan = field(default_factory=Plan)
+    plan: Plan = field(default_factory=_no_motions)
     trajectories: dict[str, Trajectory] = field(default_factory=dict)
 
 
@@ -63,10 +72,18 @@ class Session:
         self.robot = robot
         self._write = write
         self._output: list[str] = []
+        self._models, self._max_steps, self._report, self._progress = models, max_steps, report, progress
         self._checker = Checker(models, robot)
-        self._interpreter = Interpreter(self._emit, max_steps, models=models, default_robot=robot)
-        self._interpreter.report = report
-        self._interpreter.progress = progress
+
+    @functools.cached_property
+    def _interpreter(self) -> Interpreter:
+        """The interpreter, made (and numpy and Pinocchio imported) when something first runs:
+        checking a program needs neither."""
+        from .interpreter import Interpreter
+
+        interp = Interpreter(self._emit, self._max_steps, models=self._models, default_robot=self.robot)
+        interp.report, interp.progress = self._report, self._progress
+        return interp
 
     @property
     def arms(self) -> dict:
@@ -76,6 +93,8 @@ class Session:
     @property
     def carried(self) -> dict[str, list]:
         """Per arm name, the (part name, 4x4 pose on the tool) of the frames it carries now."""
+        import numpy as np
+
         out: dict[str, list] = {}
         for arm, rel, cell in self._interpreter._carried.values():
             pose = np.eye(4)
@@ -126,6 +145,8 @@ class Session:
         if not (isinstance(rate, (int, float)) and math.isfinite(rate) and 0 < rate <= MAX_RATE):
             raise ValueError(f"rate must be a positive number of samples per second, at most "
                              f"{MAX_RATE:,.0f}, not {rate!r}")
+        import numpy as np  # loaded with the interpreter
+
         interp = self._interpreter
         interp.rate, interp.sampling = float(rate), sampling
         first_motion = len(interp.motions)
@@ -133,7 +154,13 @@ class Session:
         self._checker.base_dir = _program_dir(filename)
         try:
             program = self._static(lambda: self._checker.check(parse(source)))
-            _on_deep_stack(lambda: interp.run(program), interp.cancel)
+
+            def execute() -> None:
+                # A float that overflows or a 0/0 raises FloatingPointError: an error, never a warning.
+                with np.errstate(over="raise", divide="raise", invalid="raise"):
+                    interp.run(program)
+
+            _on_deep_stack(execute, interp.cancel)
         except AlmoveError as e:
             raise _located(e, source, filename, "".join(self._output)) from None
         except RecursionError:
@@ -152,6 +179,8 @@ class Session:
                                    interp.current, hint="are its values finite and within reason? If they "
                                    "are, this is a bug in almove")
             raise _located(error, source, filename, "".join(self._output)) from None
+        from ..planning.plan import Plan
+
         plan = Plan(tuple(interp.motions[first_motion:]))
         trajectories = interp.trajectories() if sampling else {}
         return Result("".join(self._output), plan, trajectories)
@@ -170,9 +199,7 @@ def _on_deep_stack(work: Callable[[], None], cancel: Callable[[], None] | None =
 
     def target() -> None:
         try:
-            # A float that overflows or a 0/0 raises FloatingPointError: an error, never a warning.
-            with np.errstate(over="raise", divide="raise", invalid="raise"):
-                work()
+            work()
         except BaseException as e:  # re-raised in the calling thread
             outcome.append(e)
 

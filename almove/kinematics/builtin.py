@@ -11,43 +11,17 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
 
-from ..values.dimension import LENGTH, Dimension
-from .dh import DHLink, JointType, build_dh_model, trans
+from .catalog import BUILTIN_MODELS, JointType
+from .dh import DHLink, build_dh_model, trans
 from .model import ArmModel, Segment, TaskSpace, segments_of
 
 R, P = JointType.REVOLUTE, JointType.PRISMATIC
 DEG = math.pi / 180.0
 HAND_MAX = 0.08  # [m], the default largest opening of a hand
-
-
-@dataclass(frozen=True)
-class Parameter:
-    """A model parameter of its own (``l1`` of planar2r): name, dimension, default [SI]."""
-
-    name: str
-    dimension: Dimension
-    default: float
-    doc: str
-
-
-@dataclass(frozen=True)
-class ModelDef:
-    """What the checker needs to know of a model without building it, and how to build it."""
-
-    name: str
-    description: str
-    joint_types: tuple[JointType, ...]
-    parameters: tuple[Parameter, ...]
-    build: Callable[[dict[str, float]], ArmModel]
-
-    @property
-    def dof(self) -> int:
-        return len(self.joint_types)
 
 
 def _dh_arm(name: str, description: str, links: list[DHLink], *, qmin, qmax, vmax, amax, home,
@@ -161,19 +135,10 @@ def _panda(p: dict[str, float]) -> ArmModel:
                    home=[0.0, -0.3, 0.0, -2.2, 0.0, 2.0, math.pi / 4], radius=0.05)
 
 
-_L1 = Parameter("l1", LENGTH, 1.0, "length of link 1 [m]")
-_L2 = Parameter("l2", LENGTH, 1.0, "length of link 2 [m]")
-
-BUILTIN_MODELS: dict[str, ModelDef] = {
-    d.name: d for d in (
-        ModelDef("onelink", "one revolute joint about z", (R,), (_L1,), _onelink),
-        ModelDef("oneslide", "one prismatic joint along x", (P,), (), _oneslide),
-        ModelDef("planar2r", "two revolute joints in the plane", (R, R), (_L1, _L2), _planar2r),
-        ModelDef("puma560", "Unimation PUMA 560", (R,) * 6, (), _puma560),
-        ModelDef("ur5", "Universal Robots UR5", (R,) * 6, (), _ur5),
-        ModelDef("stanford_arm", "the Stanford arm", (R, R, P, R, R, R), (), _stanford_arm),
-        ModelDef("panda", "Franka Emika Panda", (R,) * 7, (), _panda),
-    )
+#: How each built-in model of the catalog is built, from its parameters.
+BUILDERS: dict[str, Callable[[dict[str, float]], ArmModel]] = {
+    "onelink": _onelink, "oneslide": _oneslide, "planar2r": _planar2r, "puma560": _puma560,
+    "ur5": _ur5, "stanford_arm": _stanford_arm, "panda": _panda,
 }
 
 
@@ -182,4 +147,4 @@ def build_model(name: str, params: dict[str, float] | None = None) -> ArmModel:
     definition = BUILTIN_MODELS[name]
     values = {p.name: p.default for p in definition.parameters}
     values.update(params or {})
-    return definition.build(values)
+    return BUILDERS[name](values)

@@ -12,17 +12,13 @@ placement in its parent holds the constant part of the transforms around it.
 
 from __future__ import annotations
 
-import enum
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
 
-
-class JointType(enum.Enum):
-    REVOLUTE = "revolute"
-    PRISMATIC = "prismatic"
+from .catalog import JointType
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import IKError
-from .dh import JointType
+from .catalog import JointType
 from .model import ArmModel, Kinematics, TaskSpace
 
 POSITION_TOLERANCE = 1e-9  # [m]

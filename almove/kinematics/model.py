@@ -15,7 +15,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 import pinocchio as pin
 
-from .dh import JointType
+from .catalog import JointType
 
 
 class TaskSpace(enum.Enum):

@@ -20,7 +20,7 @@ import pinocchio as pin
 
 from ..errors import ModelError
 from .builtin import HAND_MAX
-from .dh import JointType
+from .catalog import JointType
 from .model import ArmModel, TaskSpace, segments_of
 
 DEFAULT_ACCELERATION = 10.0  # [rad/s^2] or [m/s^2]

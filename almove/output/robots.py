@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from ..kinematics.builtin import BUILTIN_MODELS, build_model
-from ..kinematics.dh import JointType
+from ..kinematics.catalog import JointType
 from ..kinematics.model import ArmModel, TaskSpace
 
 _TASK = {TaskSpace.POSE: "frame targets set the whole tool pose",

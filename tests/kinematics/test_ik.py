@@ -12,7 +12,7 @@ import pytest
 
 from almove.errors import IKError
 from almove.kinematics.builtin import BUILTIN_MODELS, build_model
-from almove.kinematics.dh import JointType
+from almove.kinematics.catalog import JointType
 from almove.kinematics.ik import InverseKinematics, puma_solutions, wrap_into_limits
 from almove.kinematics.model import Kinematics, TaskSpace
 

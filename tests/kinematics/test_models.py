@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from almove.kinematics.builtin import BUILTIN_MODELS, build_model
-from almove.kinematics.dh import JointType
+from almove.kinematics.catalog import JointType
 from almove.kinematics.model import Kinematics, TaskSpace
 
 PI = math.pi

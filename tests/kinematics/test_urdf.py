@@ -9,7 +9,7 @@ import pinocchio as pin
 import pytest
 
 from almove.errors import ModelError
-from almove.kinematics.dh import JointType
+from almove.kinematics.catalog import JointType
 from almove.kinematics.ik import InverseKinematics
 from almove.kinematics.model import Kinematics, TaskSpace
 from almove.kinematics.urdf import DEFAULT_ACCELERATION, load_urdf

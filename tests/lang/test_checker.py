@@ -628,7 +628,7 @@ def test_here_outside_a_move():
      "a Cartesian motion times its path with cubic, quintic, lspb or lspb_exact, not trapezoid"),
 ])
 def test_cartesian_clause_errors(src, message):
-    from almove.interp.arms import ModelCatalog
+    from almove.interp.models import ModelCatalog
 
     checker = Checker(ModelCatalog(), "puma560")
     with pytest.raises(ClauseError) as info:
