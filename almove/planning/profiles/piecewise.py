@@ -4,10 +4,15 @@ The path is start, lift-off point, set-down point, target, with segment times t1
 three polynomials (degrees 4, 3, 4 or 3, 5, 3; 14 coefficients either way) meet 14 conditions:
 position, velocity (0) and acceleration (0) at the start and at the target; the lift-off and
 set-down positions; and continuity of position, velocity and acceleration at the two inner
-points. They are found per joint by solving that 14 x 14 linear system.
+points. They are found per joint by solving that 14 x 14 linear system, by Gaussian elimination
+written out here rather than LAPACK's: LAPACK's round-off depends on the CPU it picks kernels
+for, and values that are zero in exact arithmetic (the acceleration at the middle of a symmetric
+travel) would print differently on different machines.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -61,8 +66,28 @@ def coefficients(points: np.ndarray, durations: np.ndarray, profile: Profile) ->
     put(2, t3, 2, 0.0)
     for i, (r, v) in enumerate(rows):
         a[i], b[i] = r, v
-    x = np.linalg.solve(a, b)
+    x = _solve(a, b)
     return [x[offsets[i]:offsets[i + 1]] for i in range(3)]
+
+
+def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """x with a x = b: Gaussian elimination with partial pivoting, then back substitution.
+    Every step is an elementwise operation or an exactly rounded sum, so the result is the same
+    on every machine."""
+    a, b = a.astype(float), b.astype(float)
+    n = len(b)
+    for k in range(n):
+        pivot = k + int(np.argmax(np.abs(a[k:, k])))
+        if a[pivot, k] == 0.0:
+            raise np.linalg.LinAlgError("the 4-3-4/3-5-3 conditions are singular")
+        a[[k, pivot]], b[[k, pivot]] = a[[pivot, k]], b[[pivot, k]]
+        factors = a[k + 1:, k] / a[k, k]
+        a[k + 1:, k:] -= factors[:, None] * a[k, k:]
+        b[k + 1:] -= factors * b[k]
+    x = np.zeros(n)
+    for k in range(n - 1, -1, -1):
+        x[k] = (b[k] - math.fsum(a[k, k + 1:] * x[k + 1:])) / a[k, k]
+    return x
 
 
 def plan(points: np.ndarray, durations: np.ndarray, profile: Profile) -> list[JointPieces]:
