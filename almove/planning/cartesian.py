@@ -34,7 +34,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import ExecutionError, IKError, Span
-from .plan import JointPieces, Profile, sample_times
+from .plan import SAMPLE_TOLERANCE, JointPieces, Profile, sample_times
 from .profiles import lspb
 from .profiles.polynomial import cubic, quintic
 from .request import Limits
@@ -575,8 +575,7 @@ def _plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slic
         times = sample_times(req.t0, path.duration, req.rate)
         # The limits are checked on the samples and, for short motions, on a finer grid too
         # (not for RMRC, whose integration steps are the samples).
-        check = times if req.rmrc or len(times) >= CHECK_SAMPLES else \
-            np.union1d(times, np.linspace(req.t0, req.t0 + path.duration, CHECK_SAMPLES))
+        check = times if req.rmrc or len(times) >= CHECK_SAMPLES else _with_check_grid(times, path.duration)
         q, qd, qdd = joint_samples(path, check, ik, kin, base, req.start_q, task_rows, req.rmrc, req.home,
                                    req.span, req.between, req.tool_offset)
         _branches(req, path, check, q, ik, base)
@@ -611,6 +610,16 @@ def _plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slic
     motion = Motion(req.arm, req.line, Space.CARTESIAN, req.profile, req.t0, path.duration, tuple(segments),
                     stretch=stretch, notes=tuple(notes), span=req.span)
     return motion, times
+
+
+def _with_check_grid(times: np.ndarray, duration: float) -> np.ndarray:
+    """The samples and CHECK_SAMPLES times evenly over the motion, in order. A grid time within
+    SAMPLE_TOLERANCE of a sample is that sample: rates are differenced between neighbours, and
+    two times a rounding error apart would make any acceleration between them look enormous."""
+    grid = np.linspace(times[0], times[0] + duration, CHECK_SAMPLES)
+    after = np.clip(np.searchsorted(times, grid), 1, len(times) - 1)
+    nearest = np.minimum(np.abs(grid - times[after - 1]), np.abs(times[after] - grid))
+    return np.union1d(times, grid[nearest > SAMPLE_TOLERANCE])
 
 
 def _branches(req: CartesianRequest, path: CartesianPath, times, q, ik, base) -> None:

@@ -625,3 +625,23 @@ def test_rmrc_from_away_from_home_stays_on_the_line_and_within_the_rate_limits()
     assert line_coordinates(pos, pos[0], goal)[0].max() < 1e-4
     quotient = np.abs(np.diff(tr.q, axis=0) / np.diff(tr.t)[:, None])
     assert np.all(quotient <= model.vmax * (1 + 1e-9))
+
+
+# --- the finer grid of limit checks ---------------------------------------------------------
+
+
+@given(st.floats(0.05, 20.0), st.floats(7.0, 2000.0), st.integers(0, 255), st.floats(-4e-16, 4e-16))
+def test_check_grid_never_puts_two_times_a_rounding_error_apart(duration, rate, k, off):
+    """A grid time a rounding error off a sample is that sample (a Panda line once saw two
+    times 2.8e-17 s apart: its differenced accelerations reached 5.7e9 rad/s^2 and it was
+    slowed 27,000 times)."""
+    from almove.planning.cartesian import CHECK_SAMPLES, _with_check_grid
+    from almove.planning.plan import SAMPLE_TOLERANCE, sample_times
+
+    times = sample_times(0.0, duration, rate)
+    grid = np.linspace(0.0, duration, CHECK_SAMPLES)
+    times = np.union1d(times, [grid[k] + off * duration]) if 0 < k < CHECK_SAMPLES - 1 else times
+    check = _with_check_grid(times, duration)
+    assert np.isin(times, check).all()
+    assert np.diff(check).min() > SAMPLE_TOLERANCE
+    assert len(check) >= CHECK_SAMPLES
