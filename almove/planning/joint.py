@@ -405,7 +405,9 @@ def _excess(req: JointMotionRequest, built: _Built) -> tuple[float, _Violation |
     flat = _Flat.of(built)
     factor, worst = 1.0, None
     for name, need, peak, when, bound in _piece_needs(req, flat):
-        k = int(np.argmax(need))
+        # Of peaks equal but for rounding (a symmetric profile's), the earliest is reported.
+        tied = np.flatnonzero(need >= need.max() * (1.0 - 1e-9))
+        k = int(tied[np.argmin(when[tied])])
         if need[k] > factor:
             factor = float(need[k])
             worst = _Violation(int(flat.joint[k]), float(when[k]), float(peak[k]), float(bound[k]), name)

@@ -423,8 +423,10 @@ def test_coffee_bot_353_in_half_a_second_breaks_the_acceleration_limit():
                    "  with profile = poly353 with duration = 0.5*seconds;\n")
     error = caught.value
     assert error.quantity == "acceleration"
-    assert error.value == pytest.approx(14.5294, abs=TOL)  # 572.022 in/s^2 at the set-down point
-    assert error.time == pytest.approx(0.397584, abs=1e-6)
+    # 572.022 in/s^2 at the lift-off point; the profile is symmetric, and of the two equal
+    # peaks the earlier is reported (the set-down point's is at 0.397584 s)
+    assert error.value == pytest.approx(14.5294, abs=TOL)
+    assert error.time == pytest.approx(0.102416, abs=1e-6)
     assert "with duration >= 0.603" in error.hint
 
 
