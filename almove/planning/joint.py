@@ -384,14 +384,15 @@ class _Flat:
         return _Flat(np.concatenate([p.coeffs for _, _, p in pieces]), ends - starts,
                      np.repeat([j for _, j, _ in pieces], counts), segment, t0)
 
-    def peaks(self, order: int) -> tuple[np.ndarray, np.ndarray]:
-        """Per piece, the largest |derivative of this order| and the program time of it."""
-        c = self.coeffs
-        for _ in range(order):
-            c = _derivative(c)
-        low, high, t_low, t_high = polynomial_ranges(c, self.length)
+    def peaks(self) -> tuple[np.ndarray, np.ndarray]:
+        """Per piece, the largest |qd| and |qdd| (2 x K) and the program times of them, from
+        one call for both derivatives."""
+        velocity = _derivative(self.coeffs)
+        rows = np.concatenate([velocity, _derivative(velocity)])
+        low, high, t_low, t_high = polynomial_ranges(rows, np.tile(self.length, 2))
         upper = np.abs(high) >= np.abs(low)
-        return np.where(upper, np.abs(high), np.abs(low)), self.t0 + np.where(upper, t_high, t_low)
+        peak = np.where(upper, np.abs(high), np.abs(low)).reshape(2, -1)
+        return peak, self.t0 + np.where(upper, t_high, t_low).reshape(2, -1)
 
 
 def _excess(req: JointMotionRequest, built: _Built) -> tuple[float, _Violation | None]:
@@ -417,10 +418,10 @@ def _excess(req: JointMotionRequest, built: _Built) -> tuple[float, _Violation |
 def _piece_needs(req: JointMotionRequest, flat: _Flat):
     """Per limit kind: (kind, the factor each piece's time must be scaled by to just meet it,
     the peak, its time, the bound). Velocity scales as 1/stretch, acceleration as 1/stretch^2."""
-    for order, bounds, name in ((1, req.limits.vmax, "velocity"), (2, req.limits.amax, "acceleration")):
-        peak, when = flat.peaks(order)
+    peaks, whens = flat.peaks()
+    for peak, when, bounds, name in zip(peaks, whens, (req.limits.vmax, req.limits.amax), ("velocity", "acceleration")):
         bound = bounds[flat.joint]
-        yield name, (peak / bound if order == 1 else np.sqrt(peak / bound)), peak, when, bound
+        yield name, (peak / bound if name == "velocity" else np.sqrt(peak / bound)), peak, when, bound
 
 
 def _limit_error(req: JointMotionRequest, v: _Violation, suggestion: float) -> LimitError:

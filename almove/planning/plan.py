@@ -56,10 +56,13 @@ class Space(enum.Enum):
     CARTESIAN = "cartesian"
 
 
+_POWERS = np.arange(NCOEF)  # the power of each coefficient
+
+
 def _derivative(coeffs: np.ndarray) -> np.ndarray:
     """Coefficients (..., NCOEF) of the derivative, in the same layout."""
     out = np.zeros_like(coeffs)
-    out[..., :-1] = coeffs[..., 1:] * np.arange(1, NCOEF)
+    out[..., :-1] = coeffs[..., 1:] * _POWERS[1:]
     return out
 
 
@@ -82,8 +85,7 @@ def _horner_into(out: np.ndarray, coeffs: np.ndarray, degree: int, s: np.ndarray
 
 def _degree(coeffs: np.ndarray) -> np.ndarray:
     """The highest power with a non-zero coefficient, per row of (..., NCOEF) (0 for none)."""
-    nonzero = coeffs != 0
-    return np.where(nonzero.any(axis=-1), NCOEF - 1 - np.argmax(nonzero[..., ::-1], axis=-1), 0)
+    return np.max(np.where(coeffs != 0, _POWERS, 0), axis=-1)
 
 
 def _taylor_shift(coeffs: np.ndarray, shift: np.ndarray) -> np.ndarray:
@@ -107,7 +109,7 @@ def polynomial_ranges(coeffs: np.ndarray, lengths: np.ndarray) -> tuple[np.ndarr
     slope = _derivative(coeffs)
     # The derivative's degree for its roots: terms that change it by less than a part in 1e15
     # over the piece are rounding (they cannot move an extreme's value by more than that).
-    powers = np.abs(slope) * np.maximum(lengths, 1e-300)[:, None] ** np.arange(NCOEF)
+    powers = np.abs(slope) * np.maximum(lengths, 1e-300)[:, None] ** _POWERS
     degree = _degree(np.where(powers > 1e-15 * powers.max(axis=1, keepdims=True), slope, 0.0))
     roots = np.full((K, DEGREE - 1), np.nan)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -122,7 +124,7 @@ def polynomial_ranges(coeffs: np.ndarray, lengths: np.ndarray) -> tuple[np.ndarr
             half = -0.5 * (c1 + np.where(c1 < 0, -root, root))  # no cancellation (Numerical Recipes 5.6)
             roots[quadratic, 0] = half / c2
             roots[quadratic, 1] = np.where(half != 0, c0 / half, 0.0)
-        for d in np.unique(degree[degree > 2]):
+        for d in sorted(set(degree[degree > 2].tolist())):
             rows = np.flatnonzero(degree == d)
             c = slope[rows]
             companion = np.zeros((len(rows), d, d))  # of the monic polynomial: its eigenvalues are the roots
@@ -135,12 +137,14 @@ def polynomial_ranges(coeffs: np.ndarray, lengths: np.ndarray) -> tuple[np.ndarr
     candidates = np.concatenate([np.zeros((K, 1)), lengths[:, None], roots], axis=1)
     missing = np.isnan(candidates)
     at = np.where(missing, 0.0, candidates)
-    values = np.broadcast_to(coeffs[:, DEGREE:], at.shape).copy()
+    values = np.empty_like(at)
+    values[:] = coeffs[:, DEGREE:]
     for k in range(DEGREE - 1, -1, -1):
         values *= at
         values += coeffs[:, k:k + 1]
-    values[missing] = np.nan
-    low, high = np.nanargmin(values, axis=1), np.nanargmax(values, axis=1)
+    # The ends are always candidates, so every row has some.
+    low = np.argmin(np.where(missing, np.inf, values), axis=1)
+    high = np.argmax(np.where(missing, -np.inf, values), axis=1)
     rows = np.arange(K)
     return values[rows, low], values[rows, high], candidates[rows, low], candidates[rows, high]
 
