@@ -189,14 +189,17 @@ class InverseKinematics:
         configurations), the result shifted by whole turns as near ``near`` (default: the seed)
         as the limits allow."""
         near = seed if near is None else near
-        seeds = [seed, near, self.model.home]
         lo, hi = self.model.qmin, self.model.qmax
-        rng = np.random.default_rng(0)  # the same restarts for every target: a solve does not depend on the ones before
-        for _ in range(self.restarts):
-            seeds.append(rng.uniform(lo, hi))
+
+        def seeds():
+            yield from (seed, near, self.model.home)
+            rng = np.random.default_rng(0)  # the same restarts for every target: a solve does not depend on the ones before
+            for _ in range(self.restarts):
+                yield rng.uniform(lo, hi)
+
         best_q, best_err = near, (math.inf, math.inf)
-        for seed in seeds:
-            q, err = self._dls(rot, pos, np.clip(seed, lo, hi))
+        for start in seeds():
+            q, err = self._dls(rot, pos, np.clip(start, lo, hi))
             if err[0] <= POSITION_TOLERANCE * 10 and err[1] <= ORIENTATION_TOLERANCE * 10:
                 wrapped = wrap_into_limits(q, near, self.model)
                 if wrapped is not None:
@@ -233,7 +236,7 @@ class InverseKinematics:
 
 
 TRACK_WINDOW = 4096  # samples followed on one branch at a time
-KNOT_STRIDE = 25  # numeric IK along a path: samples solved one after another, the rest in batches
+KNOT_STRIDE = 50  # numeric IK along a path: samples solved one after another, the rest in batches
 NEWTON_STEPS = 6
 JUMP = 0.1  # [rad or m]: a step between samples at least this large, and ten times the usual, is a jump
 
