@@ -18,6 +18,7 @@ The planning policy of LANGUAGE.md section 5:
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, replace
 
@@ -39,6 +40,10 @@ class _Built:
     segments: list[Segment]
     durations: np.ndarray
     infeasible: lspb.Infeasible | None = None  # blends that do not fit these segment times
+
+    @functools.cached_property
+    def flat(self) -> _Flat:
+        return _Flat.of(self)
 
 
 def minimum_times(points: np.ndarray, limits: Limits) -> np.ndarray:
@@ -276,7 +281,7 @@ def _balance(req: JointMotionRequest, durations: np.ndarray) -> np.ndarray:
 def _segment_needs(req: JointMotionRequest, built: _Built) -> np.ndarray:
     """Per segment, the factor its time must be scaled by so that its largest rate or
     acceleration (relative to the limits) just meets its limit."""
-    flat = _Flat.of(built)
+    flat = built.flat
     need = np.zeros(len(built.segments))
     for _, piece_need, _, _, _ in _piece_needs(req, flat):
         np.maximum.at(need, flat.segment, piece_need)
@@ -384,15 +389,19 @@ class _Flat:
         return _Flat(np.concatenate([p.coeffs for _, _, p in pieces]), ends - starts,
                      np.repeat([j for _, j, _ in pieces], counts), segment, t0)
 
-    def peaks(self) -> tuple[np.ndarray, np.ndarray]:
-        """Per piece, the largest |qd| and |qdd| (2 x K) and the program times of them, from
-        one call for both derivatives."""
+    @functools.cached_property
+    def ranges(self) -> tuple[np.ndarray, ...]:
+        """Per piece, (lowest, highest, where lowest, where highest) of q, qd and qdd (each
+        3 x K, times since the piece's start), from one call for all three."""
         velocity = _derivative(self.coeffs)
-        rows = np.concatenate([velocity, _derivative(velocity)])
-        low, high, t_low, t_high = polynomial_ranges(rows, np.tile(self.length, 2))
+        rows = np.concatenate([self.coeffs, velocity, _derivative(velocity)])
+        return tuple(r.reshape(3, -1) for r in polynomial_ranges(rows, np.tile(self.length, 3)))
+
+    def peaks(self) -> tuple[np.ndarray, np.ndarray]:
+        """Per piece, the largest |qd| and |qdd| (2 x K) and the program times of them."""
+        low, high, t_low, t_high = (r[1:] for r in self.ranges)
         upper = np.abs(high) >= np.abs(low)
-        peak = np.where(upper, np.abs(high), np.abs(low)).reshape(2, -1)
-        return peak, self.t0 + np.where(upper, t_high, t_low).reshape(2, -1)
+        return np.where(upper, np.abs(high), np.abs(low)), self.t0 + np.where(upper, t_high, t_low)
 
 
 def _excess(req: JointMotionRequest, built: _Built) -> tuple[float, _Violation | None]:
@@ -403,7 +412,7 @@ def _excess(req: JointMotionRequest, built: _Built) -> tuple[float, _Violation |
         accel = float((req.limits.amax if req.blend is None else req.blend)[e.joint])
         factor = max(e.factor, 1.0 + 1e-6)  # blends that do not fit never pass as fitting
         return factor, _Violation(e.joint, req.t0, accel * factor ** 2, accel, "acceleration")
-    flat = _Flat.of(built)
+    flat = built.flat
     factor, worst = 1.0, None
     for name, need, peak, when, bound in _piece_needs(req, flat):
         # Of peaks equal but for rounding (a symmetric profile's), the earliest is reported.
@@ -447,8 +456,8 @@ def _round_up_ms(seconds: float) -> float:
 def _check_positions(req: JointMotionRequest, built: _Built) -> None:
     lim = req.limits
     span_q = np.maximum(1.0, np.abs(lim.qmax - lim.qmin))
-    flat = _Flat.of(built)
-    low, high, t_low, t_high = polynomial_ranges(flat.coeffs, flat.length)
+    flat = built.flat
+    low, high, t_low, t_high = (r[0] for r in flat.ranges)
     j = flat.joint
     above = high > lim.qmax[j] + LIMIT_RTOL * span_q[j]
     below = low < lim.qmin[j] - LIMIT_RTOL * span_q[j]
