@@ -15,7 +15,11 @@ is measured (benchmarks/README.md says why each is set up this way):
 3. minimum time through the 10 via points under 2 rad/s and 5 rad/s^2 against TOPP-RA;
 4. compile latency of a 200-statement program, and ``almove check`` of the tour (wall time of
    the command);
-5. peak memory (tracemalloc) of a 10-minute program at 1 kHz, written as CSV, beside its time.
+5. peak memory (tracemalloc) of a 10-minute program at 1 kHz, written as CSV, beside its time
+   (timed in a run of its own: tracemalloc slows every allocation).
+
+Last, the peers' figures against those the goals were set beside give this machine's speed now,
+and the goals in absolute units at that speed.
 
 Every almove result is checked sample by sample against the arm's limits
 (almove.execution.validate), outside the timing.
@@ -23,6 +27,7 @@ Every almove result is checked sample by sample against the arm's limits
 
 from __future__ import annotations
 
+import math
 import os
 import subprocess
 import sys
@@ -43,6 +48,14 @@ VIAS = np.radians([[10, 50, -150, 10, 40, 10], [20, 60, -140, 20, 30, 20], [30, 
                    [15, 55, -130, -20, 35, 30], [-10, 45, -170, 10, 60, 0], [0, 70, -150, 30, 20, -20],
                    [25, 35, -120, -10, 45, 10], [-20, 50, -140, 0, 30, 40], [5, 65, -160, 20, 50, -30],
                    [10, 45, -180, 0, 45, 0]])
+
+
+#: The peers' figures the performance goals were set beside (issue 7, on the project's 2-core
+#: machine), per second. Against the peers measured here they tell how fast this machine is
+#: now: the goals in absolute units (ms, s, samples/s) hold at that reference speed.
+REFERENCE = {"mstraj": 2.0e6, "jtraj": 1.4e8, "ikine_a": 3.7e3, "ikine_LM": 640.0,
+             "a Pinocchio DLS loop": math.sqrt(27_000 * 47_000)}
+measured: dict[str, float] = {}  # the peers' figures in this run
 
 
 def best(fn, repeats: int = 5):
@@ -105,7 +118,7 @@ def bench_joint_sampling(rows: list) -> None:
     via = np.array([s.via for s in segments])
     tsegment = [s.duration for s in segments]
     peer_seconds, traj = best(lambda: rtb.mstraj(via, dt=1 / RATE, tacc=0.2, tsegment=tsegment, q0=HOME), 2)
-    theirs = traj.q.size / peer_seconds
+    theirs = measured["mstraj"] = traj.q.size / peer_seconds
     vmax = session.arms["barm"].model.vmax
     rates = np.abs(np.diff(traj.q, axis=0)) * RATE
     over = float(np.max(rates / vmax)) - 1.0
@@ -120,7 +133,7 @@ def bench_joint_sampling(rows: list) -> None:
     t = trajectory.t - trajectory.t[0]
     start = result.plan.motions[0].segments[0].q0
     peer_seconds, traj = best(lambda: rtb.jtraj(start, VIAS[0], t), 3)
-    theirs = traj.q.size / peer_seconds
+    theirs = measured["jtraj"] = traj.q.size / peer_seconds
     rows.append((f"one quintic, 500 s at 1 kHz ({checked(session, result)})", f"{ours:.3g} joint-samples/s",
                  f"jtraj {theirs:.3g}", f"{ours / theirs:.2f}x"))
 
@@ -148,7 +161,7 @@ def bench_cartesian(rows: list) -> None:
         poses = [sm.SE3(0, 0.2 * s, 0) * start for s in np.linspace(0, 1, 1000)]
         a_seconds, _ = best(lambda: [robot.ikine_a(p) for p in poses], 2)
         lm_seconds, _ = best(lambda: [robot.ikine_LM(p, q0=HOME) for p in poses[:200]], 1)
-        ikine_a, ikine_lm = len(poses) / a_seconds, 200 / lm_seconds
+        ikine_a, ikine_lm = measured["ikine_a"], measured["ikine_LM"] = len(poses) / a_seconds, 200 / lm_seconds
         rows.append((label, f"{ours:.3g} samples/s", f"ikine_a {ikine_a:.3g}, ikine_LM {ikine_lm:.3g}",
                      f"{ours / ikine_a:.1f}x, {ours / ikine_lm:.0f}x"))
 
@@ -157,7 +170,7 @@ def bench_cartesian(rows: list) -> None:
               f'-90*deg, 0*deg);\n' + lines("u", 10))
     seconds, (session, result, trajectory) = best(lambda: sampled(source, "u"))
     ours = len(trajectory.t) / seconds
-    theirs = plain_dls_loop(urdf, trajectory.q[0], session)
+    theirs = measured["a Pinocchio DLS loop"] = plain_dls_loop(urdf, trajectory.q[0], session)
     rows.append((f"Cartesian lines, numeric IK, URDF arm ({checked(session, result)})", f"{ours:.3g} samples/s",
                  f"a Pinocchio DLS loop {theirs:.3g}", f"{ours / theirs:.1f}x"))
 
@@ -245,12 +258,18 @@ def bench_compile(rows: list) -> None:
 
 def bench_memory(rows: list) -> None:
     source = through_vias(24, 20.0)  # 24 x 25 s = 10 minutes
-    tracemalloc.start()
+
+    def run_to_csv():
+        result = almove.Session().run(source, rate=RATE)
+        with open(os.devnull, "w") as out:
+            write_csv(out, result.trajectories)
+        return result
+
     start = time.perf_counter()
-    result = almove.Session().run(source, rate=RATE)
-    with open(os.devnull, "w") as out:
-        write_csv(out, result.trajectories)
-    seconds = time.perf_counter() - start
+    run_to_csv()
+    seconds = time.perf_counter() - start  # without tracemalloc, which slows every allocation
+    tracemalloc.start()
+    result = run_to_csv()
     _, streamed = tracemalloc.get_traced_memory()
     tracemalloc.reset_peak()
     trajectory = result.trajectories["barm"]
@@ -270,6 +289,20 @@ def main() -> None:
     widths = [max(len(r[i]) for r in rows + [header]) for i in range(4)]
     for row in [header, tuple("-" * w for w in widths), *rows]:
         print("  ".join(cell.ljust(w) for cell, w in zip(row, widths)).rstrip())
+    print(machine_speed())
+
+
+def machine_speed() -> str:
+    """This machine's speed now against the one the goals were set on, from the peers: the
+    geometric mean of their figures here over their reference figures."""
+    ratios = {name: measured[name] / REFERENCE[name] for name in REFERENCE if name in measured}
+    if not ratios:
+        return "machine speed: no peer was measured (pip install '.[peers]')"
+    speed = math.exp(sum(math.log(r) for r in ratios.values()) / len(ratios))
+    each = ", ".join(f"{name} {r:.2f}x" for name, r in ratios.items())
+    return (f"machine speed: the peers ran at {speed:.2f}x the speed of the reference figures ({each}); "
+            f"at this speed the absolute goals read: compile at most {2 / speed:.1f} ms per statement, "
+            f"`almove check` under {0.5 / speed:.2f} s, numeric IK at least {30_000 * speed:,.0f} samples/s")
 
 
 if __name__ == "__main__":

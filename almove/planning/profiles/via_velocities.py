@@ -40,18 +40,30 @@ def continuous_acceleration(points: np.ndarray, durations: np.ndarray, v_start=N
         return v
     h = durations
     delta = np.diff(points, axis=0)
-    size = m - 1
-    a = np.zeros((size, size))
-    rhs = np.zeros((size, n))
-    for k in range(size):
-        i = k + 1
-        a[k, k] = 4.0 / h[i - 1] + 4.0 / h[i]
-        if k > 0:
-            a[k, k - 1] = 2.0 / h[i - 1]
-        if k < size - 1:
-            a[k, k + 1] = 2.0 / h[i]
-        rhs[k] = 6.0 * delta[i] / h[i] ** 2 + 6.0 * delta[i - 1] / h[i - 1] ** 2
+    # Row k is interior point i = k + 1: a tridiagonal system, strictly diagonally dominant.
+    lower = 2.0 / h[:-1]  # the weight of v_{i-1} (unused in the first row)
+    diag = 4.0 / h[:-1] + 4.0 / h[1:]
+    upper = 2.0 / h[1:]  # the weight of v_{i+1} (unused in the last row)
+    rhs = 6.0 * delta[1:] / h[1:, None] ** 2 + 6.0 * delta[:-1] / h[:-1, None] ** 2
     rhs[0] -= 2.0 / h[0] * v[0]
     rhs[-1] -= 2.0 / h[-1] * v[-1]
-    v[1:-1] = np.linalg.solve(a, rhs)
+    v[1:-1] = _tridiagonal(lower, diag, upper, rhs)
     return v
+
+
+def _tridiagonal(lower: np.ndarray, diag: np.ndarray, upper: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """x with lower[k] x[k-1] + diag[k] x[k] + upper[k] x[k+1] = rhs[k] (every column of rhs at
+    once): forward elimination and back substitution (the Thomas algorithm), stable without
+    pivoting for a diagonally dominant system. Each step is elementwise, so unlike LAPACK's
+    solve the round-off is the same on every CPU (golden files print it)."""
+    size = len(diag)
+    d, r = diag.astype(float), rhs.astype(float)
+    for k in range(1, size):
+        w = lower[k] / d[k - 1]
+        d[k] = d[k] - w * upper[k - 1]
+        r[k] = r[k] - w * r[k - 1]
+    x = np.empty_like(r)
+    x[-1] = r[-1] / d[-1]
+    for k in range(size - 2, -1, -1):
+        x[k] = (r[k] - upper[k] * x[k + 1]) / d[k]
+    return x
