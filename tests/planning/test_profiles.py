@@ -736,3 +736,51 @@ def test_with_duration_equals_is_exact_to_the_bit():
     m = plan(points, lim, Profile.SPLINE, duration=DurationSpec(Relation.EQ, 3.45))
     assert m.duration == 3.45
     assert sum(s.duration for s in m.segments) == pytest.approx(3.45, rel=1e-15)
+
+
+# --- the linear solves written out (their round-off must not depend on the CPU) -------------
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(1, 30), st.integers(1, 7), st.integers(0, 2**32 - 1))
+def test_tridiagonal_solve_agrees_with_lapack(size, columns, seed):
+    """The spline's Thomas algorithm against numpy's LU solve, on systems shaped like the
+    spline's (diagonal 4/h + 4/h', neighbours 2/h and 2/h', h from 1 ms to 100 s)."""
+    from almove.planning.profiles.via_velocities import _tridiagonal
+
+    rng = np.random.default_rng(seed)
+    h = 10.0 ** rng.uniform(-3, 2, size + 1)
+    lower, diag, upper = 2.0 / h[:-1], 4.0 / h[:-1] + 4.0 / h[1:], 2.0 / h[1:]
+    rhs = rng.normal(size=(size, columns)) * diag[:, None]
+    a = np.diag(diag) + np.diag(lower[1:], -1) + np.diag(upper[:-1], 1)
+    x = _tridiagonal(lower, diag, upper, rhs)
+    np.testing.assert_allclose(a @ x, rhs, rtol=1e-12, atol=1e-12 * np.abs(rhs).max())
+    np.testing.assert_allclose(x, np.linalg.solve(a, rhs), rtol=1e-9, atol=1e-12 * np.abs(x).max())
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.sampled_from([Profile.POLY434, Profile.POLY353]), st.integers(0, 2**32 - 1))
+def test_434_353_conditions_are_met_exactly(profile, seed):
+    """The 14 conditions (seeds/001) hold to rounding with the elimination written out, for
+    segment times from 10 ms to 10 s."""
+    from almove.planning.profiles.piecewise import DEGREES, coefficients
+
+    rng = np.random.default_rng(seed)
+    points = np.cumsum(rng.uniform(0.01, 1.0, 4) * rng.choice([-1, 1]))
+    durations = 10.0 ** rng.uniform(-2, 1, 3)
+    pieces = coefficients(points, durations, profile)
+
+    def derivative(c, s, order):
+        return sum(math.perm(k, order) * c[k] * s ** (k - order) for k in range(order, len(c)))
+
+    scale = np.abs(points).max()
+    for order in range(3):
+        rate = scale / durations.min() ** order
+        tol = 1e-9 * rate
+        assert abs(derivative(pieces[0], 0.0, order) - (points[0] if order == 0 else 0.0)) <= tol
+        assert abs(derivative(pieces[2], durations[2], order) - (points[3] if order == 0 else 0.0)) <= tol
+        for i in range(2):  # continuity at lift-off and set-down
+            assert abs(derivative(pieces[i], durations[i], order) - derivative(pieces[i + 1], 0.0, order)) <= tol
+    assert abs(derivative(pieces[0], durations[0], 0) - points[1]) <= 1e-9 * scale
+    assert abs(derivative(pieces[1], durations[1], 0) - points[2]) <= 1e-9 * scale
+    assert [len(p) - 1 for p in pieces] == list(DEGREES[profile])
