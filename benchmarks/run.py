@@ -2,9 +2,11 @@
 
     python benchmarks/run.py            # the peers come from the `peers` extra: pip install '.[peers]'
 
-Each time is the best of a few repetitions in this process, after one untimed warm-up; almove is always driven through its
-public API, ``almove.Session().run(...)``, so parsing, checking and planning are included. What
-is measured (benchmarks/README.md says why each is set up this way):
+Each time is the best of a few repetitions in this process, after one untimed warm-up; where
+almove is compared with a peer, the two are timed in turn, round after round, so that load that
+comes and goes on the machine weighs on both alike. almove is always driven through its public
+API, ``almove.Session().run(...)``, so parsing, checking and planning are included. What is
+measured (benchmarks/README.md says why each is set up this way):
 
 1. joint-space sampling: a program that moves a PUMA 560 through 10 via points and back, 20
    times (500 s of motion at 1 kHz, limits checked), against Robotics Toolbox's ``mstraj`` on
@@ -69,6 +71,22 @@ def best(fn, repeats: int = 5):
     return min(times), value
 
 
+def paired(ours, theirs, rounds: int = 5):
+    """(almove's best time, the peer's best time, almove's last result, the peer's): the two
+    timed in turn, round after round, after one untimed call of each, so that load that comes
+    and goes on the machine weighs on both alike."""
+    mine, other = ours(), theirs()
+    our_times, their_times = [], []
+    for _ in range(rounds):
+        start = time.perf_counter()
+        mine = ours()
+        our_times.append(time.perf_counter() - start)
+        start = time.perf_counter()
+        other = theirs()
+        their_times.append(time.perf_counter() - start)
+    return min(our_times), min(their_times), mine, other
+
+
 def joints(q) -> str:
     return f"joints({', '.join(f'{v:.9f}*rad' for v in q)})"
 
@@ -106,18 +124,21 @@ def sampled(source: str, arm: str = "barm"):
 
 
 def bench_joint_sampling(rows: list) -> None:
-    seconds, (session, result, trajectory) = best(lambda: sampled(through_vias(20, 20.0)))
-    samples = trajectory.q.size
-    ours = samples / seconds
-    label = f"joint-space sampling, 1 kHz ({len(trajectory.t):,} samples, {checked(session, result)})"
+    program = through_vias(20, 20.0)
     rtb = peer("roboticstoolbox")
     if rtb is None:
-        rows.append((label, f"{ours:.3g} joint-samples/s", "mstraj: not installed", ""))
+        seconds, (session, result, trajectory) = best(lambda: sampled(program))
+        label = f"joint-space sampling, 1 kHz ({len(trajectory.t):,} samples, {checked(session, result)})"
+        rows.append((label, f"{trajectory.q.size / seconds:.3g} joint-samples/s", "mstraj: not installed", ""))
         return
+    _, result, _ = sampled(program)  # mstraj gets the segment times almove planned
     segments = [s for m in result.plan.motions for s in m.segments if s.duration > 0]
     via = np.array([s.via for s in segments])
     tsegment = [s.duration for s in segments]
-    peer_seconds, traj = best(lambda: rtb.mstraj(via, dt=1 / RATE, tacc=0.2, tsegment=tsegment, q0=HOME), 2)
+    seconds, peer_seconds, (session, result, trajectory), traj = paired(
+        lambda: sampled(program), lambda: rtb.mstraj(via, dt=1 / RATE, tacc=0.2, tsegment=tsegment, q0=HOME), 3)
+    ours = trajectory.q.size / seconds
+    label = f"joint-space sampling, 1 kHz ({len(trajectory.t):,} samples, {checked(session, result)})"
     theirs = measured["mstraj"] = traj.q.size / peer_seconds
     vmax = session.arms["barm"].model.vmax
     rates = np.abs(np.diff(traj.q, axis=0)) * RATE
@@ -149,17 +170,20 @@ def lines(arm: str, count: int) -> str:
 
 
 def bench_cartesian(rows: list) -> None:
-    seconds, (session, result, trajectory) = best(lambda: sampled(lines("barm", 10)))
-    ours = len(trajectory.t) / seconds
-    label = f"Cartesian lines, IK per sample, puma560 ({checked(session, result)})"
+    program = lines("barm", 10)
     rtb, sm = peer("roboticstoolbox"), peer("spatialmath")
     if rtb is None or sm is None:
-        rows.append((label, f"{ours:.3g} samples/s", "ikine: not installed", ""))
+        seconds, (session, result, trajectory) = best(lambda: sampled(program))
+        label = f"Cartesian lines, IK per sample, puma560 ({checked(session, result)})"
+        rows.append((label, f"{len(trajectory.t) / seconds:.3g} samples/s", "ikine: not installed", ""))
     else:
         robot = rtb.models.DH.Puma560()
         start = robot.fkine(HOME)
         poses = [sm.SE3(0, 0.2 * s, 0) * start for s in np.linspace(0, 1, 1000)]
-        a_seconds, _ = best(lambda: [robot.ikine_a(p) for p in poses], 2)
+        seconds, a_seconds, (session, result, trajectory), _ = paired(
+            lambda: sampled(program), lambda: [robot.ikine_a(p) for p in poses])
+        ours = len(trajectory.t) / seconds
+        label = f"Cartesian lines, IK per sample, puma560 ({checked(session, result)})"
         lm_seconds, _ = best(lambda: [robot.ikine_LM(p, q0=HOME) for p in poses[:200]], 1)
         ikine_a, ikine_lm = measured["ikine_a"], measured["ikine_LM"] = len(poses) / a_seconds, 200 / lm_seconds
         rows.append((label, f"{ours:.3g} samples/s", f"ikine_a {ikine_a:.3g}, ikine_LM {ikine_lm:.3g}",
@@ -168,16 +192,18 @@ def bench_cartesian(rows: list) -> None:
     urdf = HERE / "ur5_dh.urdf"
     source = (f'arm u = urdf("{urdf}", tip = "tool0") from joints(0*deg, -90*deg, 90*deg, -90*deg, '
               f'-90*deg, 0*deg);\n' + lines("u", 10))
-    seconds, (session, result, trajectory) = best(lambda: sampled(source, "u"))
+    _, _, trajectory = sampled(source, "u")
+    loop, count = plain_dls_loop(urdf, trajectory.q[0])
+    seconds, peer_seconds, (session, result, trajectory), _ = paired(lambda: sampled(source, "u"), loop)
     ours = len(trajectory.t) / seconds
-    theirs = measured["a Pinocchio DLS loop"] = plain_dls_loop(urdf, trajectory.q[0], session)
+    theirs = measured["a Pinocchio DLS loop"] = count / peer_seconds
     rows.append((f"Cartesian lines, numeric IK, URDF arm ({checked(session, result)})", f"{ours:.3g} samples/s",
                  f"a Pinocchio DLS loop {theirs:.3g}", f"{ours / theirs:.1f}x"))
 
 
-def plain_dls_loop(urdf: Path, q0: np.ndarray, session) -> float:
-    """Samples/s of the loop a user would write with Pinocchio alone: each sample of a 20 cm
-    line solved by damped least squares from the previous solution, to 1e-10."""
+def plain_dls_loop(urdf: Path, q0: np.ndarray):
+    """The loop a user would write with Pinocchio alone, and the samples it solves: each sample
+    of a 20 cm line solved by damped least squares from the previous solution, to 1e-10."""
     import pinocchio as pin
 
     model = pin.buildModelFromUrdf(str(urdf))
@@ -199,8 +225,7 @@ def plain_dls_loop(urdf: Path, q0: np.ndarray, session) -> float:
                 q = q + jac.T @ np.linalg.solve(jac @ jac.T + 1e-6 * np.eye(6), error)
         return q
 
-    seconds, _ = best(solve_all, 2)
-    return len(targets) / seconds
+    return solve_all, len(targets)
 
 
 # --- 3. minimum time --------------------------------------------------------------------------

@@ -27,10 +27,12 @@ import numpy as np
 from ..errors import LimitError, PlanningError
 from .plan import JointPieces, Motion, Profile, Segment, _derivative, polynomial_ranges
 from .profiles import lspb, piecewise, trapezoid
-from .profiles.polynomial import cubic, quintic
+from .profiles.polynomial import cubic, quintic, rest_to_rest_time
 from .profiles.via_velocities import continuous_acceleration, heuristic
 from .request import JointMotionRequest, Limits, Relation
 
+#: The profiles whose single segment is one rest-to-rest polynomial of rest_to_rest_time's kind.
+_REST_TO_REST = {Profile.SPLINE: "cubic", Profile.CUBIC: "cubic", Profile.QUINTIC: "quintic"}
 LIMIT_RTOL = 1e-9  # a value within this relative distance of its bound is within it
 MAX_STRETCHES = 60
 
@@ -69,6 +71,14 @@ def plan_joint_motion(req: JointMotionRequest) -> Motion:
     else:
         minimum = minimum_times(req.points, req.limits)
     durations, fixed, fastest = _initial_durations(req, minimum)
+    reference = float(durations.sum())  # the stretch is reported against the minimum times
+    kind = _REST_TO_REST.get(req.profile)
+    if req.duration.relation is None and req.segments == 1 and kind and not req.via_velocities \
+            and all(p is None for p in req.pinned):
+        # One rest-to-rest polynomial: the time _fit's stretch would find, in closed form (and
+        # checked there like any other).
+        durations = np.maximum(durations, rest_to_rest_time(kind, req.points[1] - req.points[0],
+                                                            req.limits.vmax, req.limits.amax))
     if fastest and req.segments > 1:
         balanced = _balance(req, durations)
         if req.duration.relation is Relation.GE and balanced.sum() < req.duration.value:
@@ -81,7 +91,7 @@ def plan_joint_motion(req: JointMotionRequest) -> Motion:
             # Times balanced for speed bent the path past a position limit: the proportional
             # split may not.
     try:
-        return _planned(req, durations, fixed)
+        return _planned(req, durations, fixed, reference)
     except LimitError as e:
         if not (fixed and req.segments > 1) or e.suggestion is None:
             raise
@@ -101,9 +111,11 @@ def plan_joint_motion(req: JointMotionRequest) -> Motion:
         return _planned(req, _scaled_to(req, fastest, asked), fixed)
 
 
-def _planned(req: JointMotionRequest, durations: np.ndarray, fixed: bool) -> Motion:
-    """The motion with these segment times, stretched to fit the limits as policy allows."""
-    asked = float(durations.sum())
+def _planned(req: JointMotionRequest, durations: np.ndarray, fixed: bool,
+             reference: float | None = None) -> Motion:
+    """The motion with these segment times, stretched to fit the limits as policy allows; its
+    stretch is measured from ``reference`` [s] (default: the times given)."""
+    asked = float(durations.sum()) if reference is None else reference
     built = _fit(req, durations, fixed)
     if req.duration.relation is Relation.LE and built.durations.sum() > req.duration.value * (1 + 1e-12):
         # The default speed fitted the bound, but the profile had to be slowed past it.

@@ -784,3 +784,25 @@ def test_434_353_conditions_are_met_exactly(profile, seed):
     assert abs(derivative(pieces[0], durations[0], 0) - points[1]) <= 1e-9 * scale
     assert abs(derivative(pieces[1], durations[1], 0) - points[2]) <= 1e-9 * scale
     assert [len(p) - 1 for p in pieces] == list(DEGREES[profile])
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.sampled_from(["cubic", "quintic"]), st.integers(0, 2**32 - 1))
+def test_rest_to_rest_time_is_where_a_limit_is_just_met(kind, seed):
+    """The closed-form minimum time of one rest-to-rest cubic or quintic: at it, the binding
+    joint's exact peak rate or acceleration (polynomial_ranges) equals its limit, and none is
+    above."""
+    from almove.planning.plan import _derivative, polynomial_ranges
+    from almove.planning.profiles.polynomial import cubic, quintic, rest_to_rest_time
+
+    rng = np.random.default_rng(seed)
+    q0, q1 = rng.uniform(-3, 3, (2, 6))
+    vmax, amax = 10.0 ** rng.uniform(-1, 1, 6), 10.0 ** rng.uniform(-1, 2, 6)
+    T = rest_to_rest_time(kind, q1 - q0, vmax, amax)
+    c = cubic(q0, q1, 0.0, 0.0, T) if kind == "cubic" else quintic(q0, q1, 0.0, 0.0, 0.0, 0.0, T)
+    qd = _derivative(c)
+    need = []
+    for rows, bound, power in ((qd, vmax, 1.0), (_derivative(qd), amax, 0.5)):
+        low, high, _, _ = polynomial_ranges(rows, np.full(6, T))
+        need.append((np.maximum(np.abs(low), np.abs(high)) / bound) ** power)
+    assert np.max(need) == pytest.approx(1.0, rel=1e-12)
