@@ -2,7 +2,8 @@
 
     python benchmarks/run.py            # the peers come from the `peers` extra: pip install '.[peers]'
 
-Each time is the best of a few repetitions in this process, after one untimed warm-up; where
+Each time is the best of a few repetitions in this process, after one untimed warm-up, each
+repetition starting right after a garbage collection; where
 almove is compared with a peer, the two are timed in turn, round after round, so that load that
 comes and goes on the machine weighs on both alike. almove is always driven through its public
 API, ``almove.Session().run(...)``, so parsing, checking and planning are included. What is
@@ -29,6 +30,7 @@ Every almove result is checked sample by sample against the arm's limits
 
 from __future__ import annotations
 
+import gc
 import math
 import os
 import subprocess
@@ -65,6 +67,7 @@ def best(fn, repeats: int = 5):
     that warms caches and lazy imports up (for almove and the peers alike)."""
     times, value = [], fn()
     for _ in range(repeats):
+        gc.collect()  # each repetition starts with no collection pending
         start = time.perf_counter()
         value = fn()
         times.append(time.perf_counter() - start)
@@ -78,9 +81,11 @@ def paired(ours, theirs, rounds: int = 5):
     mine, other = ours(), theirs()
     our_times, their_times = [], []
     for _ in range(rounds):
+        gc.collect()  # each call starts with no collection pending
         start = time.perf_counter()
         mine = ours()
         our_times.append(time.perf_counter() - start)
+        gc.collect()
         start = time.perf_counter()
         other = theirs()
         their_times.append(time.perf_counter() - start)
