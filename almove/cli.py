@@ -17,6 +17,7 @@ from typing import TextIO
 from . import __version__
 from .errors import EXIT_NOINPUT, EXIT_OK, EXIT_USAGE, AlmoveError, render_diagnostic
 from .interp import DEFAULT_MAX_STEPS
+from .kinematics.catalog import BUILTIN_MODELS
 
 EXIT_CANTCREAT = 73  # sysexits EX_CANTCREAT: an output file cannot be written
 
@@ -93,7 +94,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 #: The built-in model names, listed here so that argument parsing need not load the models.
-ROBOTS = ("onelink", "oneslide", "planar2r", "puma560", "ur5", "stanford_arm", "panda")
+ROBOTS = tuple(BUILTIN_MODELS)
 
 
 def _robot_option(parser: argparse.ArgumentParser) -> None:

@@ -156,7 +156,7 @@ class Repl:
     def completions(self, text: str) -> list[str]:
         if text.startswith(":"):
             return [c for c in COMMANDS if c.startswith(text)]
-        from .kinematics.builtin import BUILTIN_MODELS
+        from .kinematics.catalog import BUILTIN_MODELS
 
         names = set(KEYWORDS) | self.session._checker.globals.visible_names() | set(BUILTIN_MODELS)
         return sorted(n for n in names if n.startswith(text.lower()))

@@ -121,11 +121,11 @@ class Session:
         except AlmoveError as e:
             raise _located(e, source, filename, "") from None
 
-    def _static(self, work: Callable[[], ast.Program]) -> ast.Program:
+    def _static(self, work: Callable[[], ast.Program], faults: bool = False) -> ast.Program:
         """Parse and check on the deep stack (see :func:`_on_deep_stack`)."""
         checked: list[ast.Program] = []
         try:
-            _on_deep_stack(lambda: checked.append(work()))
+            _on_deep_stack(lambda: checked.append(work()), faults=faults)
         except RecursionError:
             raise ParseError(f"the program nests statements or expressions more than about "
                              f"{RECURSION_LIMIT // 10:,} deep", self._checker.current,
@@ -153,14 +153,8 @@ class Session:
         self._output = []
         self._checker.base_dir = _program_dir(filename)
         try:
-            program = self._static(lambda: self._checker.check(parse(source)))
-
-            def execute() -> None:
-                # A float that overflows or a 0/0 raises FloatingPointError: an error, never a warning.
-                with np.errstate(over="raise", divide="raise", invalid="raise"):
-                    interp.run(program)
-
-            _on_deep_stack(execute, interp.cancel)
+            program = self._static(lambda: self._checker.check(parse(source)), faults=True)
+            _on_deep_stack(lambda: interp.run(program), interp.cancel, faults=True)
         except AlmoveError as e:
             raise _located(e, source, filename, "".join(self._output)) from None
         except RecursionError:
@@ -192,14 +186,23 @@ RECURSION_LIMIT = 200_000
 STACK_SIZE = 1 << 30  # [bytes] of address space; only the pages used are ever touched
 
 
-def _on_deep_stack(work: Callable[[], None], cancel: Callable[[], None] | None = None) -> None:
+def _on_deep_stack(work: Callable[[], None], cancel: Callable[[], None] | None = None,
+                   faults: bool = False) -> None:
     """Run ``work`` on a thread with a deep stack, so that deep recursion in a program (or
-    deeply nested source) is bounded by RECURSION_LIMIT rather than by the main thread's stack."""
+    deeply nested source) is bounded by RECURSION_LIMIT rather than by the main thread's stack.
+    With ``faults``, a float that overflows or a 0/0 in numpy raises FloatingPointError there:
+    an error, never a warning (checking alone, with no numpy loaded, does without)."""
     outcome: list[BaseException] = []
 
     def target() -> None:
         try:
-            work()
+            if faults:
+                import numpy as np
+
+                with np.errstate(over="raise", divide="raise", invalid="raise"):
+                    work()
+            else:
+                work()
         except BaseException as e:  # re-raised in the calling thread
             outcome.append(e)
 

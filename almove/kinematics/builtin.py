@@ -15,11 +15,10 @@ from collections.abc import Callable
 import numpy as np
 import pinocchio as pin
 
-from .catalog import BUILTIN_MODELS, JointType
+from .catalog import BUILTIN_MODELS, P, R
 from .dh import DHLink, build_dh_model, trans
 from .model import ArmModel, Segment, TaskSpace, segments_of
 
-R, P = JointType.REVOLUTE, JointType.PRISMATIC
 DEG = math.pi / 180.0
 HAND_MAX = 0.08  # [m], the default largest opening of a hand
 

@@ -192,7 +192,10 @@ class InverseKinematics:
         lo, hi = self.model.qmin, self.model.qmax
 
         def seeds():
-            yield from (seed, near, self.model.home)
+            yield seed
+            if near is not seed:
+                yield near
+            yield self.model.home
             rng = np.random.default_rng(0)  # the same restarts for every target: a solve does not depend on the ones before
             for _ in range(self.restarts):
                 yield rng.uniform(lo, hi)

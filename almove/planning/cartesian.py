@@ -575,7 +575,7 @@ def _plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slic
         times = sample_times(req.t0, path.duration, req.rate)
         # The limits are checked on the samples and, for short motions, on a finer grid too
         # (not for RMRC, whose integration steps are the samples).
-        check = times if req.rmrc or len(times) >= CHECK_SAMPLES else _with_check_grid(times, path.duration)
+        check = times if req.rmrc or len(times) >= CHECK_SAMPLES else _with_check_grid(times, req.t0, path.duration)
         q, qd, qdd = joint_samples(path, check, ik, kin, base, req.start_q, task_rows, req.rmrc, req.home,
                                    req.span, req.between, req.tool_offset)
         _branches(req, path, check, q, ik, base)
@@ -612,13 +612,15 @@ def _plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slic
     return motion, times
 
 
-def _with_check_grid(times: np.ndarray, duration: float) -> np.ndarray:
-    """The samples and CHECK_SAMPLES times evenly over the motion, in order. A grid time within
-    SAMPLE_TOLERANCE of a sample is that sample: rates are differenced between neighbours, and
-    two times a rounding error apart would make any acceleration between them look enormous."""
-    grid = np.linspace(times[0], times[0] + duration, CHECK_SAMPLES)
-    after = np.clip(np.searchsorted(times, grid), 1, len(times) - 1)
-    nearest = np.minimum(np.abs(grid - times[after - 1]), np.abs(times[after] - grid))
+def _with_check_grid(times: np.ndarray, t0: float, duration: float) -> np.ndarray:
+    """The samples and CHECK_SAMPLES times evenly over the motion from t0, in order. A grid time
+    within SAMPLE_TOLERANCE of a sample is that sample: rates are differenced between
+    neighbours, and two times a rounding error apart would make any acceleration between them
+    look enormous (a motion too short for a grid that fine keeps its samples only)."""
+    if duration / (CHECK_SAMPLES - 1) <= SAMPLE_TOLERANCE:
+        return times
+    grid = np.linspace(t0, t0 + duration, CHECK_SAMPLES)
+    nearest = np.min(np.abs(grid[:, None] - times[None, :]), axis=1)
     return np.union1d(times, grid[nearest > SAMPLE_TOLERANCE])
 
 

@@ -27,12 +27,12 @@ import numpy as np
 from ..errors import LimitError, PlanningError
 from .plan import JointPieces, Motion, Profile, Segment, _derivative, polynomial_ranges
 from .profiles import lspb, piecewise, trapezoid
-from .profiles.polynomial import cubic, quintic, rest_to_rest_time
+from .profiles.polynomial import CUBIC_PEAKS, QUINTIC_PEAKS, cubic, quintic, rest_to_rest_time
 from .profiles.via_velocities import continuous_acceleration, heuristic
 from .request import JointMotionRequest, Limits, Relation
 
-#: The profiles whose single segment is one rest-to-rest polynomial of rest_to_rest_time's kind.
-_REST_TO_REST = {Profile.SPLINE: "cubic", Profile.CUBIC: "cubic", Profile.QUINTIC: "quintic"}
+#: The profiles whose single segment is one rest-to-rest polynomial, and its peaks.
+_REST_TO_REST = {Profile.SPLINE: CUBIC_PEAKS, Profile.CUBIC: CUBIC_PEAKS, Profile.QUINTIC: QUINTIC_PEAKS}
 LIMIT_RTOL = 1e-9  # a value within this relative distance of its bound is within it
 MAX_STRETCHES = 60
 
@@ -72,12 +72,12 @@ def plan_joint_motion(req: JointMotionRequest) -> Motion:
         minimum = minimum_times(req.points, req.limits)
     durations, fixed, fastest = _initial_durations(req, minimum)
     reference = float(durations.sum())  # the stretch is reported against the minimum times
-    kind = _REST_TO_REST.get(req.profile)
-    if req.duration.relation is None and req.segments == 1 and kind and not req.via_velocities \
+    peaks = _REST_TO_REST.get(req.profile)
+    if req.duration.relation is None and req.segments == 1 and peaks and not req.via_velocities \
             and all(p is None for p in req.pinned):
         # One rest-to-rest polynomial: the time _fit's stretch would find, in closed form (and
         # checked there like any other).
-        durations = np.maximum(durations, rest_to_rest_time(kind, req.points[1] - req.points[0],
+        durations = np.maximum(durations, rest_to_rest_time(peaks, req.points[1] - req.points[0],
                                                             req.limits.vmax, req.limits.amax))
     if fastest and req.segments > 1:
         balanced = _balance(req, durations)
@@ -427,11 +427,12 @@ def _excess(req: JointMotionRequest, built: _Built) -> tuple[float, _Violation |
     flat = built.flat
     factor, worst = 1.0, None
     for name, need, peak, when, bound in _piece_needs(req, flat):
-        # Of peaks equal but for rounding (a symmetric profile's), the earliest is reported.
-        tied = np.flatnonzero(need >= need.max() * (1.0 - 1e-9))
-        k = int(tied[np.argmin(when[tied])])
-        if need[k] > factor:
-            factor = float(need[k])
+        top = float(need.max())
+        if top > factor:
+            factor = top
+            # Of peaks equal but for rounding (a symmetric profile's), the earliest is reported.
+            tied = np.flatnonzero(need >= top * (1.0 - 1e-12))
+            k = int(tied[np.argmin(when[tied])])
             worst = _Violation(int(flat.joint[k]), float(when[k]), float(peak[k]), float(bound[k]), name)
     return factor, worst
 

@@ -142,7 +142,8 @@ def polynomial_ranges(coeffs: np.ndarray, lengths: np.ndarray) -> tuple[np.ndarr
     for k in range(DEGREE - 1, -1, -1):
         values *= at
         values += coeffs[:, k:k + 1]
-    # The ends are always candidates, so every row has some.
+    if not np.isfinite(values[:, :2]).all():  # the ends are candidates of every row
+        raise ValueError("a polynomial piece whose values are not finite numbers")
     low = np.argmin(np.where(missing, np.inf, values), axis=1)
     high = np.argmax(np.where(missing, -np.inf, values), axis=1)
     rows = np.arange(K)

@@ -133,6 +133,15 @@ def test_every_builtin_is_covered():
                                    "stanford_arm", "panda"}
 
 
+def test_every_model_of_the_catalog_has_a_builder_and_the_catalog_joint_types():
+    """The checker knows a model from the catalog alone: it must say what the built model is."""
+    from almove.kinematics.builtin import BUILDERS
+
+    assert BUILDERS.keys() == BUILTIN_MODELS.keys()
+    for name, definition in BUILTIN_MODELS.items():
+        assert build_model(name).joint_types == definition.joint_types
+
+
 @pytest.mark.parametrize(("name", "params"), CASES, ids=CASE_IDS)
 def test_forward_kinematics_matches_own_dh(name, params):
     model = build_model(name, params)

@@ -641,7 +641,22 @@ def test_check_grid_never_puts_two_times_a_rounding_error_apart(duration, rate, 
     times = sample_times(0.0, duration, rate)
     grid = np.linspace(0.0, duration, CHECK_SAMPLES)
     times = np.union1d(times, [grid[k] + off * duration]) if 0 < k < CHECK_SAMPLES - 1 else times
-    check = _with_check_grid(times, duration)
+    check = _with_check_grid(times, 0.0, duration)
     assert np.isin(times, check).all()
     assert np.diff(check).min() > SAMPLE_TOLERANCE
     assert len(check) >= CHECK_SAMPLES
+
+
+@given(st.floats(-100.0, 100.0), st.floats(1e-9, 1e-3), st.floats(7.0, 2000.0))
+def test_check_grid_of_a_very_short_motion_stays_on_it(t0, duration, rate):
+    """A motion shorter than a sample may have one sample only (its end): the grid still runs
+    over the motion itself, and is left out where its points would be closer than the time
+    axis resolves."""
+    from almove.planning.cartesian import _with_check_grid
+    from almove.planning.plan import SAMPLE_TOLERANCE, sample_times
+
+    times = sample_times(t0, duration, rate)
+    check = _with_check_grid(times, t0, duration)
+    assert np.isin(times, check).all()
+    assert check.min() >= t0 - SAMPLE_TOLERANCE and check.max() <= t0 + duration + SAMPLE_TOLERANCE
+    assert len(check) == 1 or np.diff(check).min() > SAMPLE_TOLERANCE

@@ -793,12 +793,12 @@ def test_rest_to_rest_time_is_where_a_limit_is_just_met(kind, seed):
     joint's exact peak rate or acceleration (polynomial_ranges) equals its limit, and none is
     above."""
     from almove.planning.plan import _derivative, polynomial_ranges
-    from almove.planning.profiles.polynomial import cubic, quintic, rest_to_rest_time
+    from almove.planning.profiles.polynomial import CUBIC_PEAKS, QUINTIC_PEAKS, cubic, quintic, rest_to_rest_time
 
     rng = np.random.default_rng(seed)
     q0, q1 = rng.uniform(-3, 3, (2, 6))
     vmax, amax = 10.0 ** rng.uniform(-1, 1, 6), 10.0 ** rng.uniform(-1, 2, 6)
-    T = rest_to_rest_time(kind, q1 - q0, vmax, amax)
+    T = rest_to_rest_time(CUBIC_PEAKS if kind == "cubic" else QUINTIC_PEAKS, q1 - q0, vmax, amax)
     c = cubic(q0, q1, 0.0, 0.0, T) if kind == "cubic" else quintic(q0, q1, 0.0, 0.0, 0.0, 0.0, T)
     qd = _derivative(c)
     need = []

@@ -16,15 +16,17 @@ import math
 import numpy as np
 
 #: A rest-to-rest polynomial over a distance D in time T peaks at |qd| = V D / T (half-way) and
-#: |qdd| = A D / T^2: the cubic (v0 = v1 = 0) at V = 3/2 and A = 6 (at both ends), the quintic
-#: (zero end accelerations too) at V = 15/8 and A = 10/sqrt(3) (at T (1/2 -+ sqrt(3)/6)).
-REST_TO_REST_PEAKS = {"cubic": (1.5, 6.0), "quintic": (15.0 / 8.0, 10.0 / math.sqrt(3.0))}
+#: |qdd| = A D / T^2, (V, A): the cubic (v0 = v1 = 0) at 3/2 and 6 (at both ends), the quintic
+#: (zero end accelerations too) at 15/8 and 10/sqrt(3) (at T (1/2 -+ sqrt(3)/6)).
+CUBIC_PEAKS = (1.5, 6.0)
+QUINTIC_PEAKS = (15.0 / 8.0, 10.0 / math.sqrt(3.0))
 
 
-def rest_to_rest_time(kind: str, delta: np.ndarray, vmax: np.ndarray, amax: np.ndarray) -> float:
-    """The shortest T in which the rest-to-rest cubic or quintic over ``delta`` (per joint) keeps
-    every joint within vmax and amax."""
-    v, a = REST_TO_REST_PEAKS[kind]
+def rest_to_rest_time(peaks: tuple[float, float], delta: np.ndarray, vmax: np.ndarray,
+                      amax: np.ndarray) -> float:
+    """The shortest T in which the rest-to-rest polynomial with these ``peaks`` (CUBIC_PEAKS,
+    QUINTIC_PEAKS) over ``delta`` (per joint) keeps every joint within vmax and amax."""
+    v, a = peaks
     d = np.abs(delta)
     return float(np.max(np.maximum(v * d / vmax, np.sqrt(a * d / amax))))
 

@@ -30,7 +30,7 @@ def continuous_acceleration(points: np.ndarray, durations: np.ndarray, v_start=N
             = 6 (q_{i+1} - q_i)/h_i^2 + 6 (q_i - q_{i-1})/h_{i-1}^2,
 
     equating the end acceleration of one cubic with the start acceleration of the next."""
-    m, n = len(durations), points.shape[1]
+    m = len(durations)
     v = np.zeros_like(points)
     if v_start is not None:
         v[0] = v_start
