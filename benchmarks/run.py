@@ -15,7 +15,8 @@ measured (benchmarks/README.md says why each is set up this way):
 2. Cartesian lines with IK at every sample: the PUMA 560 (closed form) against ``ikine_a`` and
    ``ikine_LM``, and a six-joint arm read from a URDF (numeric IK) against a plain Pinocchio
    damped-least-squares loop;
-3. minimum time through the 10 via points under 2 rad/s and 5 rad/s^2 against TOPP-RA;
+3. minimum time through the 10 via points under 2 rad/s and 5 rad/s^2 against TOPP-RA, and
+   of 10 rest-to-rest moves between them against Ruckig;
 4. compile latency of a 200-statement program, and ``almove check`` of the tour (wall time of
    the command);
 5. peak memory (tracemalloc) of a 10-minute program at 1 kHz, written as CSV, beside its time
@@ -252,6 +253,37 @@ def bench_minimum_time(rows: list) -> None:
                          f"{duration / toppra:.3f}x the time"))
 
 
+def bench_point_to_point(rows: list) -> None:
+    """Rest to rest from each of the 10 points to the next, one move each, against Ruckig's
+    time-optimal trajectories (infinite jerk: acceleration-limited, like almove's profiles)."""
+    arm = "arm m = puma560(vmax = 2*rad/seconds, amax = 5*rad/seconds^2) from " + joints(HOME) + ";\n"
+    ruckig = peer("ruckig")
+    theirs = None
+    if ruckig is not None:
+        limits = {"max_velocity": [2.0] * 6, "max_acceleration": [5.0] * 6, "max_jerk": [math.inf] * 6}
+
+        def optimum(a, b) -> float:
+            inp = ruckig.InputParameter(6)
+            inp.current_position, inp.target_position = list(a), list(b)
+            for name, value in limits.items():
+                setattr(inp, name, value)
+            trajectory = ruckig.Trajectory(6)
+            ruckig.Ruckig(6).calculate(inp, trajectory)
+            return trajectory.duration
+
+        theirs = sum(optimum(a, b) for a, b in zip(np.vstack([HOME, VIAS[:-1]]), VIAS))
+    for profile in ("trapezoid", "cubic"):
+        source = arm + "".join(f"move m to {joints(q)} with profile = {profile};\n" for q in VIAS)
+        seconds, (session, result, _) = best(lambda: sampled(source, "m"))
+        duration = sum(m.duration for m in result.plan.motions)
+        label = f"minimum time, 10 moves rest to rest, {profile} ({checked(session, result)})"
+        ours = f"{duration:.3f} s in all (run in {seconds * 1000:.0f} ms)"
+        if theirs is None:
+            rows.append((label, ours, "Ruckig: not installed", ""))
+        else:
+            rows.append((label, ours, f"Ruckig {theirs:.3f} s", f"{duration / theirs:.3f}x the time"))
+
+
 def minimum_time_toppra() -> float | None:
     ta = peer("toppra")
     if ta is None:
@@ -313,7 +345,8 @@ def bench_memory(rows: list) -> None:
 
 def main() -> None:
     rows: list = []
-    for bench in (bench_joint_sampling, bench_cartesian, bench_minimum_time, bench_compile, bench_memory):
+    for bench in (bench_joint_sampling, bench_cartesian, bench_minimum_time, bench_point_to_point, bench_compile,
+                  bench_memory):
         bench(rows)
     header = ("work", "almove", "peer", "almove / peer")
     widths = [max(len(r[i]) for r in rows + [header]) for i in range(4)]

@@ -806,3 +806,22 @@ def test_rest_to_rest_time_is_where_a_limit_is_just_met(kind, seed):
         low, high, _, _ = polynomial_ranges(rows, np.full(6, T))
         need.append((np.maximum(np.abs(low), np.abs(high)) / bound) ** power)
     assert np.max(need) == pytest.approx(1.0, rel=1e-12)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(1, 7), st.integers(0, 2**32 - 1))
+def test_trapezoid_minimum_time_is_ruckigs_time_optimum(dof, seed):
+    """Differential: a `trapezoid` move with no duration clause takes the time-optimal
+    rest-to-rest duration under the velocity and acceleration limits, which Ruckig computes with
+    its jerk limit set to infinity (an acceleration-limited optimum, like almove's)."""
+    ruckig = pytest.importorskip("ruckig")
+    rng = np.random.default_rng(seed)
+    start, target = rng.uniform(-3, 3, (2, dof))
+    vmax, amax = 10.0 ** rng.uniform(-1, 1, dof), 10.0 ** rng.uniform(-1, 2, dof)
+    ours = plan([start, target], limits(dof, vmax, amax), Profile.TRAPEZOID).duration
+    inp = ruckig.InputParameter(dof)
+    inp.current_position, inp.target_position = list(start), list(target)
+    inp.max_velocity, inp.max_acceleration, inp.max_jerk = list(vmax), list(amax), [math.inf] * dof
+    trajectory = ruckig.Trajectory(dof)
+    ruckig.Ruckig(dof).calculate(inp, trajectory)
+    assert ours == pytest.approx(trajectory.duration, rel=1e-9)
