@@ -583,8 +583,8 @@ def _plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slic
         if fixed and factor > 1.0 + 1e-9:
             raise _cartesian_limit_error(req, spec, worst, asked * factor * 1.01,
                                          _rate_peaks(qd[:, worst[0]]))
-        if factor <= 1.0 + 1e-9 and not (may_shrink and factor < 0.98):
-            break
+        if factor <= 1.0 + 1e-9 and not (may_shrink and 0 < factor < 0.98):
+            break  # (a factor of 0: no checked time shows the joints moving, nothing to scale by)
         slowed |= factor > 1.0
         grow = factor * (1.002 if factor > 1 else 1.0)
         durations = np.where(free, durations * grow, durations) if free.any() else durations * grow
@@ -616,10 +616,12 @@ def _with_check_grid(times: np.ndarray, t0: float, duration: float) -> np.ndarra
     """The samples and CHECK_SAMPLES times evenly over the motion from t0, in order. A grid time
     within SAMPLE_TOLERANCE of a sample is that sample: rates are differenced between
     neighbours, and two times a rounding error apart would make any acceleration between them
-    look enormous (a motion too short for a grid that fine keeps its samples only)."""
-    if duration / (CHECK_SAMPLES - 1) <= SAMPLE_TOLERANCE:
-        return times
-    grid = np.linspace(t0, t0 + duration, CHECK_SAMPLES)
+    look enormous. A motion too short for CHECK_SAMPLES times at least twice SAMPLE_TOLERANCE
+    apart gets as many as fit."""
+    count = int(min(CHECK_SAMPLES, duration // (2 * SAMPLE_TOLERANCE) + 1))
+    if count < 3:
+        return times  # no time between its ends can be told apart from them
+    grid = np.linspace(t0, t0 + duration, count)
     nearest = np.min(np.abs(grid[:, None] - times[None, :]), axis=1)
     return np.union1d(times, grid[nearest > SAMPLE_TOLERANCE])
 

@@ -645,6 +645,7 @@ def test_check_grid_never_puts_two_times_a_rounding_error_apart(duration, rate, 
     assert np.isin(times, check).all()
     assert np.diff(check).min() > SAMPLE_TOLERANCE
     assert len(check) >= CHECK_SAMPLES
+    assert check[0] == times[0] and check[-1] == times[-1]
 
 
 @given(st.floats(-100.0, 100.0), st.floats(1e-9, 1e-3), st.floats(7.0, 2000.0))
