@@ -77,20 +77,18 @@ def best(fn, repeats: int = 5):
 
 def paired(ours, theirs, rounds: int = 5):
     """(almove's best time, the peer's best time, almove's last result, the peer's): the two
-    timed in turn, round after round, after one untimed call of each, so that load that comes
-    and goes on the machine weighs on both alike."""
-    mine, other = ours(), theirs()
-    our_times, their_times = [], []
-    for _ in range(rounds):
-        gc.collect()  # each call starts with no collection pending
-        start = time.perf_counter()
-        mine = ours()
-        our_times.append(time.perf_counter() - start)
-        gc.collect()
-        start = time.perf_counter()
-        other = theirs()
-        their_times.append(time.perf_counter() - start)
-    return min(our_times), min(their_times), mine, other
+    timed in turn, round after round (each going first every other round), after one untimed
+    call of each, so that load that comes and goes on the machine weighs on both alike."""
+    fns = (ours, theirs)
+    results = [fn() for fn in fns]
+    times: tuple[list[float], list[float]] = ([], [])
+    for round_ in range(rounds):
+        for i in (0, 1) if round_ % 2 == 0 else (1, 0):
+            gc.collect()  # each call starts with no collection pending
+            start = time.perf_counter()
+            results[i] = fns[i]()
+            times[i].append(time.perf_counter() - start)
+    return min(times[0]), min(times[1]), results[0], results[1]
 
 
 def joints(q) -> str:
