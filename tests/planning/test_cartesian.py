@@ -640,7 +640,9 @@ def test_check_grid_never_puts_two_times_a_rounding_error_apart(duration, rate, 
 
     times = sample_times(0.0, duration, rate)
     grid = np.linspace(0.0, duration, CHECK_SAMPLES)
-    times = np.union1d(times, [grid[k] + off * duration]) if 0 < k < CHECK_SAMPLES - 1 else times
+    near_grid = grid[k] + off * duration  # a sample a rounding error off a grid time
+    if 0 < k < CHECK_SAMPLES - 1 and np.min(np.abs(times - near_grid)) > SAMPLE_TOLERANCE:
+        times = np.union1d(times, [near_grid])  # (unless a sample is there already)
     check = _with_check_grid(times, 0.0, duration)
     assert np.isin(times, check).all()
     assert np.diff(check).min() > SAMPLE_TOLERANCE
