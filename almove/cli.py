@@ -93,7 +93,7 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-#: The built-in model names, listed here so that argument parsing need not load the models.
+#: The built-in model names, from the catalog: argument parsing builds no model.
 ROBOTS = tuple(BUILTIN_MODELS)
 
 

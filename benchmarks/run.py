@@ -34,6 +34,7 @@ from __future__ import annotations
 import gc
 import math
 import os
+import statistics
 import subprocess
 import sys
 import time
@@ -135,8 +136,8 @@ def bench_joint_sampling(rows: list) -> None:
         label = f"joint-space sampling, 1 kHz ({len(trajectory.t):,} samples, {checked(session, result)})"
         rows.append((label, f"{trajectory.q.size / seconds:.3g} joint-samples/s", "mstraj: not installed", ""))
         return
-    _, result, _ = sampled(program)  # mstraj gets the segment times almove planned
-    segments = [s for m in result.plan.motions for s in m.segments if s.duration > 0]
+    plan = almove.Session().plan(program)  # mstraj gets the segment times almove plans
+    segments = [s for m in plan.motions for s in m.segments if s.duration > 0]
     via = np.array([s.via for s in segments])
     tsegment = [s.duration for s in segments]
     seconds, peer_seconds, (session, result, trajectory), traj = paired(
@@ -194,10 +195,9 @@ def bench_cartesian(rows: list) -> None:
                      f"{ours / ikine_a:.1f}x, {ours / ikine_lm:.0f}x"))
 
     urdf = HERE / "ur5_dh.urdf"
-    source = (f'arm u = urdf("{urdf}", tip = "tool0") from joints(0*deg, -90*deg, 90*deg, -90*deg, '
-              f'-90*deg, 0*deg);\n' + lines("u", 10))
-    _, _, trajectory = sampled(source, "u")
-    loop, count = plain_dls_loop(urdf, trajectory.q[0])
+    start = np.radians([0, -90, 90, -90, -90, 0])
+    source = f'arm u = urdf("{urdf}", tip = "tool0") from {joints(start)};\n' + lines("u", 10)
+    loop, count = plain_dls_loop(urdf, start)
     seconds, peer_seconds, (session, result, trajectory), _ = paired(lambda: sampled(source, "u"), loop)
     ours = len(trajectory.t) / seconds
     theirs = measured["a Pinocchio DLS loop"] = count / peer_seconds
@@ -258,13 +258,10 @@ def bench_point_to_point(rows: list) -> None:
     ruckig = peer("ruckig")
     theirs = None
     if ruckig is not None:
-        limits = {"max_velocity": [2.0] * 6, "max_acceleration": [5.0] * 6, "max_jerk": [math.inf] * 6}
-
         def optimum(a, b) -> float:
             inp = ruckig.InputParameter(6)
             inp.current_position, inp.target_position = list(a), list(b)
-            for name, value in limits.items():
-                setattr(inp, name, value)
+            inp.max_velocity, inp.max_acceleration, inp.max_jerk = [2.0] * 6, [5.0] * 6, [math.inf] * 6
             trajectory = ruckig.Trajectory(6)
             ruckig.Ruckig(6).calculate(inp, trajectory)
             return trajectory.duration
@@ -359,7 +356,7 @@ def machine_speed() -> str:
     ratios = {name: measured[name] / REFERENCE[name] for name in REFERENCE if name in measured}
     if not ratios:
         return "machine speed: no peer was measured (pip install '.[peers]')"
-    speed = math.exp(sum(math.log(r) for r in ratios.values()) / len(ratios))
+    speed = statistics.geometric_mean(ratios.values())
     each = ", ".join(f"{name} {r:.2f}x" for name, r in ratios.items())
     return (f"machine speed: the peers ran at {speed:.2f}x the speed of the reference figures ({each}); "
             f"at this speed the absolute goals read: compile at most {2 / speed:.1f} ms per statement, "

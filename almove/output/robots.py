@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import math
 
-from ..kinematics.builtin import BUILTIN_MODELS, build_model
-from ..kinematics.catalog import JointType
+from ..kinematics.builtin import build_model
+from ..kinematics.catalog import BUILTIN_MODELS, JointType
 from ..kinematics.model import ArmModel, TaskSpace
 
 _TASK = {TaskSpace.POSE: "frame targets set the whole tool pose",

@@ -440,10 +440,10 @@ def _excess(req: JointMotionRequest, built: _Built) -> tuple[float, _Violation |
 def _piece_needs(req: JointMotionRequest, flat: _Flat):
     """Per limit kind: (kind, the factor each piece's time must be scaled by to just meet it,
     the peak, its time, the bound). Velocity scales as 1/stretch, acceleration as 1/stretch^2."""
-    peaks, whens = flat.peaks()
-    for peak, when, bounds, name in zip(peaks, whens, (req.limits.vmax, req.limits.amax), ("velocity", "acceleration")):
-        bound = bounds[flat.joint]
-        yield name, (peak / bound if name == "velocity" else np.sqrt(peak / bound)), peak, when, bound
+    (v_peak, a_peak), (v_when, a_when) = flat.peaks()
+    vmax, amax = req.limits.vmax[flat.joint], req.limits.amax[flat.joint]
+    yield "velocity", v_peak / vmax, v_peak, v_when, vmax
+    yield "acceleration", np.sqrt(a_peak / amax), a_peak, a_when, amax
 
 
 def _limit_error(req: JointMotionRequest, v: _Violation, suggestion: float) -> LimitError:
