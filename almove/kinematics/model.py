@@ -209,6 +209,54 @@ class Kinematics:
                 out[:, :3, j] = axes[j]
         return out
 
+    def drifts(self, qs: np.ndarray, qds: np.ndarray) -> np.ndarray:
+        """The tool's acceleration at zero joint acceleration, J'(q, qd) qd (N x 6: linear
+        [m/s^2], angular [rad/s^2], axes as :meth:`jacobian`), for each row of ``qs`` and
+        ``qds``: so that the tool's acceleration is J qdd + drift. For a chain of joints about
+        or along frame axes, from the columns of :meth:`jacobians` differentiated in time
+        (a joint's axis turns with the links before it, d/dt z_j = w_(j-1) x z_j); otherwise
+        Pinocchio's classical acceleration of the tool frame, one configuration at a time."""
+        qs, qds = np.asarray(qs, dtype=float), np.asarray(qds, dtype=float)
+        chain = self._chain()
+        if chain is None:
+            out = np.empty((len(qs), 6))
+            zero = np.zeros(self._pin.nv)
+            for i, (q, qd) in enumerate(zip(qs, qds)):
+                pin.forwardKinematics(self._pin, self._data, q, qd, zero)
+                pin.updateFramePlacements(self._pin, self._data)
+                acc = pin.getFrameClassicalAcceleration(self._pin, self._data, self._tool,
+                                                        pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+                out[i] = acc.vector
+            return out
+        _, tool, axes, origins = self._chain_poses(qs, chain, joints=True)
+        n = len(qs)
+        omega = np.zeros((n, 3))  # angular velocity of the link before joint j
+        origin_velocity = np.zeros((n, 3))  # velocity of joint j's origin
+        tool_velocity = np.zeros((n, 3))
+        for j, (_, _, revolute) in enumerate(chain[0]):
+            r = tool - origins[j]
+            if revolute:
+                tool_velocity += qds[:, j, None] * np.cross(axes[j], r)
+            else:
+                tool_velocity += qds[:, j, None] * axes[j]
+        linear, angular = np.zeros((n, 3)), np.zeros((n, 3))
+        for j, (_, _, revolute) in enumerate(chain[0]):
+            if j > 0:  # the origin of joint j moves with the links before it
+                previous, kind = origins[j - 1], chain[0][j - 1][2]
+                origin_velocity = origin_velocity + np.cross(omega, origins[j] - previous)
+                if not kind:
+                    origin_velocity = origin_velocity + qds[:, j - 1, None] * axes[j - 1]
+            z, rate = axes[j], qds[:, j, None]
+            z_dot = np.cross(omega, z)
+            if revolute:
+                r = tool - origins[j]
+                linear += rate * (np.cross(z_dot, r) + np.cross(z, tool_velocity - origin_velocity))
+                angular += rate * z_dot
+                omega = omega + rate * z
+            else:
+                linear += rate * z_dot
+        return np.hstack([linear, angular])
+
     def tool_poses(self, qs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Tool rotations (N x 3 x 3) and positions (N x 3) for each row of ``qs``."""
         qs = np.asarray(qs, dtype=float)

@@ -313,3 +313,21 @@ def test_home_poses_match_robotics_toolbox(rtb):
     np.testing.assert_allclose(build_model("puma560").home, puma.qn, atol=1e-12)
     panda = rtb.models.DH.Panda()
     np.testing.assert_allclose(build_model("panda").home, panda.qr, atol=1e-12)
+
+
+@pytest.mark.parametrize("name", ["puma560", "stanford_arm", "ur5", "panda", "planar2r", "oneslide"])
+def test_drift_is_pinocchios_classical_acceleration_at_zero_joint_acceleration(name):
+    """J'(q, qd) qd by the chain formula against Pinocchio's frame classical acceleration."""
+    import pinocchio as pin
+    from almove.kinematics.builtin import build_model
+
+    kin = Kinematics(build_model(name))
+    rng = np.random.default_rng(7)
+    qs, qds = rng.uniform(-1.5, 1.5, (8, kin.model.dof)), rng.uniform(-2, 2, (8, kin.model.dof))
+    pm, data = kin.model.pin_model, kin.model.pin_model.createData()
+    for q, qd, drift in zip(qs, qds, kin.drifts(qs, qds)):
+        pin.forwardKinematics(pm, data, q, qd, np.zeros(pm.nv))
+        pin.updateFramePlacements(pm, data)
+        expected = pin.getFrameClassicalAcceleration(pm, data, kin.model.tool_frame,
+                                                     pin.ReferenceFrame.LOCAL_WORLD_ALIGNED).vector
+        assert np.allclose(drift, expected, atol=1e-12)
