@@ -188,6 +188,14 @@ class LimitError(ExecutionError):
         self.suggestion: float | None = None  # [s] a duration that fits, when one is suggested
 
 
+class CartesianUnreachable(ExecutionError):
+    """Craig's problem 1: a point of a Cartesian path that the arm cannot reach."""
+
+
+class BranchSwitch(ExecutionError):
+    """Craig's problem 3: start and goal reachable only in different solution branches."""
+
+
 class ModelError(StaticError):
     """An arm's model cannot be found or loaded: an unknown model name, a URDF file that is
     missing or does not load, a tip frame it does not have, a joint type almove cannot drive."""

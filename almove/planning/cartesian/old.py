@@ -33,11 +33,11 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 import pinocchio as pin
 
-from ..errors import ExecutionError, IKError, Span
-from .plan import SAMPLE_TOLERANCE, JointPieces, Profile, sample_times
-from .profiles import lspb
-from .profiles.polynomial import cubic, quintic
-from .request import Limits
+from ...errors import ExecutionError, IKError, Span
+from ..plan import SAMPLE_TOLERANCE, JointPieces, Profile, sample_times
+from ..profiles import lspb
+from ..profiles.polynomial import cubic, quintic
+from ..request import Limits
 
 DEFAULT_LINEAR_SPEED = 0.25  # [m/s] used to share time between segments before stretching
 DEFAULT_ANGULAR_SPEED = 1.0  # [rad/s]
@@ -461,7 +461,7 @@ def plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slice
     """Plan and sample a Cartesian motion: (Motion, sample times). A straight-line half turn
     of the tool can go either way round; the way the rotation's logarithm gives is tried first,
     and if the arm cannot follow it (a limit, a branch switch, out of reach), the other."""
-    from ..errors import AlmoveError
+    from ...errors import AlmoveError
 
     req = _without_repeats(req)
     try:
@@ -498,9 +498,9 @@ def _without_repeats(req: CartesianRequest) -> CartesianRequest:
 def _plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slice):
     """Plan and sample a Cartesian motion: (Motion, sample times). Raises LimitError for a
     fixed duration that breaks a joint limit, CartesianUnreachable, BranchSwitch."""
-    from ..errors import LimitError, PlanningError
-    from .plan import Motion, Space
-    from .request import Relation
+    from ...errors import LimitError, PlanningError
+    from ..plan import Motion, Space
+    from ..request import Relation
 
     poses = list(req.poses)
     circular = req.circular
@@ -660,7 +660,7 @@ def _rate_peaks(rates: np.ndarray, ratio: float = 4.0) -> bool:
 
 
 def _cartesian_limit_error(req: CartesianRequest, spec, worst, suggestion: float, singular: bool):
-    from ..errors import LimitError
+    from ...errors import LimitError
 
     j, t, value, bound, quantity = worst
     unit = req.limits.units[j] + ("/s" if quantity == "velocity" else "/s^2")
@@ -705,7 +705,7 @@ def _split_samples(req: CartesianRequest, path: CartesianPath, times, q, qd, qdd
 
 
 def _sampled(req: CartesianRequest, t0, duration, times, q, qd, qdd, span):
-    from .plan import SampledSegment, Space
+    from ..plan import SampledSegment, Space
 
     return SampledSegment(req.arm, Space.CARTESIAN, req.profile, float(t0), float(duration), times, q, qd,
                           qdd, span=span)
