@@ -29,11 +29,11 @@ from .plan import JointPieces, Motion, Profile, Segment, _derivative, polynomial
 from .profiles import lspb, piecewise, trapezoid
 from .profiles.polynomial import CUBIC_PEAKS, QUINTIC_PEAKS, cubic, quintic, rest_to_rest_time
 from .profiles.via_velocities import continuous_acceleration, heuristic
+from .limits import LIMIT_RTOL, Violation as _Violation, worst
 from .request import JointMotionRequest, Limits, Relation
 
 #: The profiles whose single segment is one rest-to-rest polynomial, and its peaks.
 _REST_TO_REST = {Profile.SPLINE: CUBIC_PEAKS, Profile.CUBIC: CUBIC_PEAKS, Profile.QUINTIC: QUINTIC_PEAKS}
-LIMIT_RTOL = 1e-9  # a value within this relative distance of its bound is within it
 MAX_STRETCHES = 60
 
 
@@ -342,15 +342,6 @@ def _suggest_duration(req: JointMotionRequest, durations: np.ndarray) -> float:
 # --- limits --------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
-class _Violation:
-    joint: int
-    time: float
-    value: float
-    bound: float
-    quantity: str  # "velocity" or "acceleration"
-
-
 def _blend_for_cruise(req: JointMotionRequest, duration: float, start=None, end=None) -> np.ndarray:
     """Per joint, the blend acceleration with which the leading joint (the largest |d|/V)
     cruises at V and every joint shares its blend time: t_b = T - |d|/V, a_j = v_j / t_b with
@@ -425,16 +416,7 @@ def _excess(req: JointMotionRequest, built: _Built) -> tuple[float, _Violation |
         factor = max(e.factor, 1.0 + 1e-6)  # blends that do not fit never pass as fitting
         return factor, _Violation(e.joint, req.t0, accel * factor ** 2, accel, "acceleration")
     flat = built.flat
-    factor, worst = 1.0, None
-    for name, need, peak, when, bound in _piece_needs(req, flat):
-        top = float(need.max())
-        if top > factor:
-            factor = top
-            # Of peaks equal but for rounding (a symmetric profile's), the earliest is reported.
-            tied = np.flatnonzero(need >= top * (1.0 - 1e-12))
-            k = int(tied[np.argmin(when[tied])])
-            worst = _Violation(int(flat.joint[k]), float(when[k]), float(peak[k]), float(bound[k]), name)
-    return factor, worst
+    return worst((name, peak, when, flat.joint, bound) for name, _, peak, when, bound in _piece_needs(req, flat))
 
 
 def _piece_needs(req: JointMotionRequest, flat: _Flat):

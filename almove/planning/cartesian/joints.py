@@ -1,0 +1,158 @@
+"""The joints along a tool path: inverse kinematics at values of s, and the joint path's
+derivatives along s from the Jacobian, q' = J^-1 x' and q'' = J^-1 (x'' - J' q'), where x' and
+x'' are the tool's twist per unit s and its derivative and J' q' the tool's acceleration at zero
+joint acceleration (Kinematics.drifts). Joint rates and accelerations at any timing s(t) are
+then qd = q' sdot and qdd = q' sddot + q'' sdot^2, exactly, whatever the path-update rate.
+
+Craig's geometric problems 1 and 3 (seeds/003 slides 7.40, 7.42) are found here: a value of s
+the arm cannot reach, and a jump to another solution branch between two neighbouring values.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from ...errors import BranchSwitch, CartesianUnreachable, IKError, Span
+from .geometry import PathState, Pose, ToolPath
+
+SPACING = 0.005  # [m of path] between grid points along a piece
+PIECE_POINTS = 12  # at least this many grid intervals per piece
+MAX_STEP = 0.02  # [rad or m]: grid intervals where a joint moves more are halved
+REFINE_ROUNDS = 3
+MAX_GRID = 20000
+
+
+def grid(path: ToolPath) -> np.ndarray:
+    """Values of s covering every piece at SPACING or finer (piece ends included)."""
+    parts = []
+    bounds = path.piece_bounds()
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        if b > a:
+            count = max(PIECE_POINTS, int(np.ceil((b - a) / SPACING)))
+            parts.append(np.linspace(a, b, count + 1))
+    if not parts:
+        return np.array([0.0, path.length])
+    return np.unique(np.concatenate(parts))
+
+
+class JointPath:
+    """Solves the arm along one tool path."""
+
+    def __init__(self, path: ToolPath, ik, kin, base: Pose, rows: slice, offset: Pose | None,
+                 span: Span | None, between):
+        self.path, self.ik, self.kin, self.base, self.rows = path, ik, kin, base, rows
+        self.offset, self.span, self.between = offset, span, between
+
+    def local(self, s: np.ndarray) -> PathState:
+        """The tool's path at s in the arm's base frame."""
+        state = self.path.state(s)
+        if self.offset is not None:
+            state = state.carried(self.offset)
+        return state.seen_from(self.base)
+
+    def solve(self, s: np.ndarray, start_q: np.ndarray) -> np.ndarray:
+        """q at s (increasing), each from the one before, on the start's branch."""
+        state = self.local(s)
+        try:
+            return self.ik.solve_path(state.rot, state.pos, np.asarray(start_q, dtype=float))
+        except IKError as e:
+            i = getattr(e, "index", 0)
+            segment, fraction = self.path.where(float(s[i]))
+            p = state.pos[i]
+            raise CartesianUnreachable(
+                f"the path leaves the arm's reach {fraction:.0%} of the way {self.between(segment)}, "
+                f"at [{p[0]:.6g}, {p[1]:.6g}, {p[2]:.6g}] m in the arm's base frame", self.span,
+                hint="both ends are reachable but not every point between them: move in joint space "
+                     "(leave out 'linearly'), or add a via point that goes around") from None
+
+    def derivatives(self, s: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(q', q'') at s, given q there."""
+        state = self.local(s)
+        rows = self.rows
+        jac = self.kin.jacobians(q)[:, rows]
+        dq = joint_rates(jac, state.twist[:, rows])
+        ddq = joint_rates(jac, state.twist_rate[:, rows] - self.kin.drifts(q, dq)[:, rows])
+        return dq, ddq
+
+    def on_grid(self, start_q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(s, q, q', q'') on a grid fine enough that no joint moves more than MAX_STEP between
+        neighbouring points (halving the intervals where one does)."""
+        s = grid(self.path)
+        q = self.solve(s, start_q)
+        for _ in range(REFINE_ROUNDS):
+            steps = np.max(np.abs(np.diff(q, axis=0)), axis=1)
+            coarse = steps > MAX_STEP
+            if not coarse.any() or len(s) + coarse.sum() > MAX_GRID:
+                break
+            s = np.sort(np.concatenate([s, 0.5 * (s[:-1] + s[1:])[coarse]]))
+            q = self.solve(s, start_q)
+        self._branches(s, q)
+        dq, ddq = self.derivatives(s, q)
+        return s, q, dq, ddq
+
+    def _branches(self, s: np.ndarray, q: np.ndarray) -> None:
+        i = find_branch_switch(self, s, q)
+        if i is not None:
+            segment, fraction = self.path.where(float(s[i]))
+            raise BranchSwitch(
+                f"the start and the goal are reachable only in different solution branches: the arm would "
+                f"have to jump from one to another {fraction:.0%} of the way {self.between(segment)}",
+                self.span, hint="move in joint space (leave out 'linearly'), or start in a configuration "
+                                "that can reach the goal")
+
+
+def find_branch_switch(joints: JointPath, s: np.ndarray, q: np.ndarray, threshold: float = 0.5) -> int | None:
+    """The index of the first grid point after which the IK solution jumps to another branch: a
+    joint step of more than ``threshold`` rad that does not shrink when the step is bisected (30
+    times); a fast but continuous change shrinks."""
+    steps = np.max(np.abs(np.diff(q, axis=0)), axis=1)
+    for i in np.flatnonzero(steps > threshold):
+        s_a, s_b, q_a, q_b = float(s[i]), float(s[i + 1]), q[i], q[i + 1]
+        for _ in range(30):
+            s_mid = 0.5 * (s_a + s_b)
+            state = joints.local(np.array([s_mid]))
+            try:
+                q_mid = joints.ik.solve(state.rot[0], state.pos[0], q_a)
+            except IKError:
+                return int(i)
+            if np.max(np.abs(q_mid - q_a)) > np.max(np.abs(q_b - q_mid)):
+                s_b, q_b = s_mid, q_mid
+            else:
+                s_a, q_a = s_mid, q_mid
+        if np.max(np.abs(q_b - q_a)) > 0.1:
+            return int(i)
+    return None
+
+
+def joint_rates(jacobians: np.ndarray, twists: np.ndarray) -> np.ndarray:
+    """qd with J qd = twist at every row (N x rows x dof, N x rows): solved all at once where J
+    is square and regular, least squares (the smallest qd) where it is not."""
+    n, rows, dof = jacobians.shape
+    if rows == dof:
+        try:
+            return np.linalg.solve(jacobians, twists[:, :, None])[:, :, 0]
+        except np.linalg.LinAlgError:
+            pass  # a point exactly at a singularity: least squares for all
+    return np.array([np.linalg.lstsq(j, v, rcond=None)[0] for j, v in zip(jacobians, twists)]).reshape(n, dof)
+
+
+def rmrc(kin, times, rots, positions, start_q, home, rows, gain: float = 5.0, damping: float = 1e-4) -> np.ndarray:
+    """Resolved motion rate control (seeds/004): dq = J^+ dx + (I - J^+ J) k dt (q_home - q), dx
+    the pose error to the next sample's target (so errors do not accumulate), k [1/s] the rate at
+    which the null-space term pulls a redundant arm back to its home posture."""
+    q = np.empty((len(positions), len(start_q)))
+    current = np.asarray(start_q, dtype=float).copy()
+    q[0] = current
+    n = len(current)
+    for i in range(1, len(positions)):
+        r, p = kin.tool_pose(current)
+        dx = np.concatenate([positions[i] - p, np.array(pin.log3(rots[i] @ r.T))])[rows]
+        jac = kin.jacobian(current)[rows]
+        pinv = jac.T @ np.linalg.inv(jac @ jac.T + damping * np.eye(len(dx)))
+        step = pinv @ dx
+        if home is not None:
+            step += (np.eye(n) - pinv @ jac) @ (gain * (times[i] - times[i - 1]) * (home - current))
+        current = current + step
+        q[i] = current
+    return q
