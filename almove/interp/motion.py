@@ -44,6 +44,7 @@ class MoveOptions:
     cartesian: bool = False
     circular: bool = False
     speed: float | None = None
+    corner: float | None = None  # `with blend = D` [m]
     rmrc: bool = False
     profile_given: bool = False
 
@@ -52,6 +53,13 @@ def _positive(value: float, what: str, span: Span | None) -> float:
     if not (math.isfinite(value) and value > 0):
         raise PlanningError(f"{what} must be a positive, finite number, not {value:.9g}", span)
     return value
+
+
+def _length(metres: float, what: str, span: Span | None) -> float:
+    if not (math.isfinite(metres) and metres >= 0):
+        raise PlanningError(f"{what} must be zero or more, and finite, not {metres:.9g} m", span,
+                            hint="0 passes through the via points; a length rounds the corners")
+    return metres
 
 
 def _duration(seconds: float, what: str, span: Span | None) -> float:
@@ -78,6 +86,8 @@ def read_options(s: ast.Move, evaluate: Evaluate, arm: Arm, per_joint) -> MoveOp
                     opts.rmrc = value.name == "rmrc"
                 elif name == "speed":
                     opts.speed = _positive(evaluate(value).value, "with speed", value.span)
+                elif name == "blend":
+                    opts.corner = _length(evaluate(value).value, "with blend", value.span)
                 elif name == "synchronized":
                     opts.synchronized = bool(evaluate(value))
                 elif name == "duration":
@@ -100,8 +110,8 @@ def read_options(s: ast.Move, evaluate: Evaluate, arm: Arm, per_joint) -> MoveOp
                 monitors.append(clause)
     opts.monitors = tuple(monitors)
     if opts.cartesian and not opts.profile_given:
-        # Cartesian default: a cubic time law for one segment, lspb blends through via points.
-        opts.profile = Profile.LSPB if s.via and not opts.circular else Profile.CUBIC
+        # Cartesian default: lines with blends, the smooth near-optimal time law.
+        opts.profile = Profile.LSPB
     return opts
 
 
@@ -320,6 +330,7 @@ def cartesian_request(s: ast.Move, evaluate: Evaluate, arm: Arm, t0: float, rate
         limits=limits_for(arm, opts), rate=rate, profile=opts.profile, circular=opts.circular,
         duration=opts.duration, pinned=tuple(pinned), speed=opts.speed, rmrc=opts.rmrc,
         home=arm.model.home.copy(), span=s.span, point_spans=tuple(spans), point_names=tuple(names),
-        target_joints=target_joints,
+        target_joints=target_joints, blend=opts.corner,
+        legs=(opts.departure is not None, opts.approach is not None),
         tool_offset=None if tool_on_part is None else Pose(tool_on_part.rot, tool_on_part.pos))
     return req, opts

@@ -156,10 +156,10 @@ class _Context:
 WITH_CLAUSES = {
     "duration": ("=", "<=", ">="), "speed_factor": ("=",), "velocity": ("=", "<="),
     "acceleration": ("=", "<="), "speed": ("=", "<="), "profile": ("=",), "synchronized": ("=",),
-    "solver": ("=",), "departure": ("=",), "approach": ("=",),
+    "solver": ("=",), "departure": ("=",), "approach": ("=",), "blend": ("=",),
 }
 WHERE_ITEMS = {"duration": ("=",), "velocity": ("=",)}
-PROFILES = ("spline", "cubic", "quintic", "lspb", "lspb_exact", "trapezoid", "poly434", "poly353")
+PROFILES = ("spline", "cubic", "quintic", "lspb", "lspb_exact", "trapezoid", "poly434", "poly353", "time_optimal")
 SOLVERS = ("ik", "rmrc")
 
 
@@ -623,6 +623,8 @@ class Checker:
                 return value
             case "speed":
                 return self._require(value, st, Kind.SCALAR, LENGTH / TIME, "with speed")
+            case "blend":
+                return self._require(value, st, Kind.SCALAR, LENGTH, "with blend")
             case "departure" | "approach":
                 self._expect_kind(value, st, (Kind.VECTOR, Kind.TRANS), f"with {name}",
                                   hint="a displacement vector, e.g. 5*cm*zhat, or a trans")
@@ -655,12 +657,13 @@ class Checker:
         if ast.Flag.CIRCULARLY in flags and len(vias) != 1:
             raise ClauseError("a circular move goes from the start through one via point to the target: "
                               f"give exactly one via point (this move has {len(vias)})", s.span)
-        if cartesian and name not in (None, "cubic", "quintic", "lspb", "lspb_exact"):
-            raise ClauseError(f"a Cartesian motion times its path with cubic, quintic, lspb or lspb_exact, "
+        if cartesian and name not in (None, "cubic", "quintic", "lspb", "lspb_exact", "time_optimal"):
+            raise ClauseError(f"a Cartesian motion times its path with cubic, quintic, lspb, lspb_exact or "
+                              f"time_optimal, "
                               f"not {name}", profile.span)
         if cartesian and any(i.name.name == "velocity" for v in vias for i in v.where):
             raise ClauseError("'where velocity' applies to joint-space motion", s.span)
-        for only_cartesian in ("speed", "solver"):
+        for only_cartesian in ("speed", "solver", "blend"):
             if only_cartesian in clauses and not cartesian:
                 raise ClauseError(f"'with {only_cartesian}' applies to Cartesian motion", clauses[only_cartesian].span,
                                   hint="add 'linearly'")

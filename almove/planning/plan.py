@@ -48,6 +48,7 @@ class Profile(enum.Enum):
     TRAPEZOID = "trapezoid"
     POLY434 = "poly434"
     POLY353 = "poly353"
+    TIME_OPTIMAL = "time_optimal"
     HOLD = "hold"
 
 

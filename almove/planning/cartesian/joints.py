@@ -77,7 +77,8 @@ class JointPath:
 
     def on_grid(self, start_q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(s, q, q', q'') on a grid fine enough that no joint moves more than MAX_STEP between
-        neighbouring points (halving the intervals where one does)."""
+        neighbouring points (halving the intervals where one does), with the midpoints of its
+        intervals: the even points are the grid the law is planned on, all are checked."""
         s = grid(self.path)
         q = self.solve(s, start_q)
         for _ in range(REFINE_ROUNDS):
@@ -88,8 +89,12 @@ class JointPath:
             s = np.sort(np.concatenate([s, 0.5 * (s[:-1] + s[1:])[coarse]]))
             q = self.solve(s, start_q)
         self._branches(s, q)
-        dq, ddq = self.derivatives(s, q)
-        return s, q, dq, ddq
+        # and the midpoints, where the law is checked too
+        fine = np.empty(2 * len(s) - 1)
+        fine[0::2], fine[1::2] = s, 0.5 * (s[:-1] + s[1:])
+        q = self.solve(fine, start_q)
+        dq, ddq = self.derivatives(fine, q)
+        return fine, q, dq, ddq
 
     def _branches(self, s: np.ndarray, q: np.ndarray) -> None:
         i = find_branch_switch(self, s, q)

@@ -65,6 +65,12 @@ class Pieces(Law):
         tau = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
         return self.pieces.evaluate(tau), self.pieces.evaluate(tau, 1), self.pieces.evaluate(tau, 2)
 
+    def scaled(self, factor: float) -> Pieces:
+        """The same law run ``factor`` times slower, as pieces."""
+        p = self.pieces
+        coeffs = p.coeffs / factor ** np.arange(p.coeffs.shape[1])
+        return Pieces(JointPieces(p.starts * factor, coeffs), self.duration * factor, self.length)
+
 
 class Scaled(Law):
     """``law`` run ``factor`` times slower."""
@@ -250,3 +256,65 @@ def law_of(s: np.ndarray, x: np.ndarray) -> Pieces:
     keep[0] = True
     duration = float(dt.sum())
     return Pieces(JointPieces(starts[keep], coeffs[keep]), duration, float(s[-1] - s[0]))
+
+
+class Warped(Law):
+    """``law`` with its clock run at rate r(tau) = dt/dtau: constant rho_k over segment k (between
+    the law's times ``points``), ramping linearly to the next segment's over half of the
+    shorter of the two on each side of their junction, so that the path velocity stays
+    continuous; the rhos are solved so that segment k takes ``wanted[k]`` seconds."""
+
+    def __init__(self, law: Law, points: np.ndarray, wanted: np.ndarray):
+        base = np.diff(points)
+        m = len(base)
+        half = np.zeros(m + 1)  # the ramp's half-width at each junction
+        for k in range(1, m):
+            half[k] = 0.5 * min(base[k - 1], base[k])
+        # rho_k (base_k - h_k/4 - h_(k+1)/4) + rho_(k-1) h_k/4 + rho_(k+1) h_(k+1)/4 = wanted_k
+        diag = base - half[:-1] / 4 - half[1:] / 4
+        lower, upper = half[1:-1] / 4, half[1:-1] / 4
+        rho = _thomas(lower, diag, upper, np.asarray(wanted, dtype=float))
+        if not np.all(rho > 0):
+            raise ValueError("no continuous timing gives these segment times")
+        nodes_tau, nodes_r = [0.0], [rho[0]]
+        for k in range(1, m):
+            nodes_tau += [points[k] - half[k], points[k] + half[k]]
+            nodes_r += [rho[k - 1], rho[k]]
+        nodes_tau.append(points[-1])
+        nodes_r.append(rho[-1])
+        tau, r = np.array(nodes_tau), np.array(nodes_r)
+        keep = np.concatenate([[True], np.diff(tau) > 0])
+        self._tau, self._r = tau[keep], r[keep]
+        self._t = np.concatenate([[0.0], np.cumsum(np.diff(self._tau) * (self._r[:-1] + self._r[1:]) / 2)])
+        self.law, self.rho = law, rho
+        self.duration, self.length = float(self._t[-1]), law.length
+
+    def evaluate(self, t):
+        t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
+        i = np.clip(np.searchsorted(self._t, t, side="right") - 1, 0, len(self._t) - 2)
+        ra, dtau = self._r[i], self._tau[i + 1] - self._tau[i]
+        g = np.where(dtau > 0, (self._r[i + 1] - ra) / np.where(dtau > 0, dtau, 1.0), 0.0)
+        e = t - self._t[i]
+        d = 2 * e / (ra + np.sqrt(np.maximum(ra * ra + 2 * g * e, 0.0)))
+        tau = self._tau[i] + d
+        r = ra + g * d
+        s, sd, sdd = self.law.evaluate(tau)
+        return s, sd / r, (sdd - sd * g / r) / (r * r)
+
+
+def _thomas(lower: np.ndarray, diag: np.ndarray, upper: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """The tridiagonal system's solution (diagonally dominant: no pivoting)."""
+    n = len(diag)
+    c, d = np.zeros(n), np.zeros(n)
+    b = diag.astype(float).copy()
+    c_prev, d_prev = 0.0, 0.0
+    for i in range(n):
+        a_i = lower[i - 1] if i > 0 else 0.0
+        denom = b[i] - a_i * c_prev
+        c[i] = (upper[i] / denom) if i < n - 1 else 0.0
+        d[i] = (rhs[i] - a_i * d_prev) / denom
+        c_prev, d_prev = c[i], d[i]
+    x = np.zeros(n)
+    for i in range(n - 1, -1, -1):
+        x[i] = d[i] - (c[i] * x[i + 1] if i < n - 1 else 0.0)
+    return x

@@ -1,0 +1,60 @@
+"""What the summary line and the errors of a Cartesian motion say."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ...errors import LimitError
+from ..limits import Violation
+from ..request import Relation
+
+
+def motion_notes(req, path, duration: float, asked: float) -> list[str]:
+    """How near each blended via point the path passes; how much longer than asked it runs."""
+    notes = []
+    spec = req.duration
+    if spec is not None and spec.relation is not None and duration > asked * (1 + 1e-6):
+        notes.append(f"stretched {duration / asked:.3f}x to stay within the joint limits")
+    misses = [(i, m) for i, m in enumerate(path.misses) if path.kinds and m > 0]
+    if misses and any(k == "blend" for k in path.kinds):
+        names = req.point_names[1:-1] if req.point_names else tuple(f"via point {i + 1}" for i in range(len(path.misses)))
+        notes.append("passes " + ", ".join(f"{names[i]} within {m * 1000:.3g} mm" for i, m in misses))
+    return notes
+
+
+def rate_peaks(rates: np.ndarray, ratio: float = 4.0) -> bool:
+    """Does a joint's rate along the path peak sharply (its largest more than ``ratio`` times its
+    mean)? The mark of a path that passes near a singularity (Craig 7.41)."""
+    mean = float(np.mean(np.abs(rates)))
+    return mean > 0 and float(np.max(np.abs(rates))) > ratio * mean
+
+
+def limit_error(req, v: Violation | None, shortest: float, dq: np.ndarray, pinned: bool = False) -> LimitError:
+    """The LimitError of a duration too short for the path: the joint, its time, value and limit,
+    and the shortest duration that fits, rounded up to the millisecond (which runs)."""
+    spec = req.duration
+    fits = math.ceil(shortest * 1000 * (1 + 1e-12)) / 1000
+    if v is None:  # a law that no grid point shows too fast: only rounding can bring this here
+        return LimitError(f"the motion cannot be timed in {spec.value:.6g} s", spec.span or req.span,
+                          hint=f"allow more time: `with duration >= {fits:.3f}*seconds`")
+    unit = req.limits.units[v.joint] + ("/s" if v.quantity == "velocity" else "/s^2")
+    article = "an" if v.quantity[0] in "aeiou" else "a"
+    near = " (the path passes near a singularity of the arm)" if rate_peaks(dq[:, v.joint]) else ""
+    if pinned:
+        what = "with the `where duration`s given"
+        hint = "give the pinned segments more time, or leave their durations to the planner"
+        span = req.span
+    else:
+        relation = spec.relation.value if spec.relation is not Relation.GE else "="
+        what = f"with duration {relation} {spec.value:.6g} s"
+        hint = f"allow more time: `with duration >= {fits:.3f}*seconds`"
+        span = spec.span or req.span
+    error = LimitError(
+        f"{what}, joint {v.joint + 1} of {req.arm} would reach {article} {v.quantity} of {abs(v.value):.6g} "
+        f"{unit} at t = {v.time:.6g} s, above its limit of {v.bound:.6g} {unit}{near}", span, hint=hint,
+        joint=v.joint, time=v.time, value=float(v.value), bound=v.bound, quantity=v.quantity)
+    if not pinned:
+        error.suggestion = fits
+    return error

@@ -1,0 +1,381 @@
+"""The Cartesian planner: geometry first, then one time law along the whole path, then the
+joints at every sample (docs/motion.md, "Cartesian motion").
+
+1. The tool path through the path points is fixed (geometry.py): lines or an arc, corners
+   rounded by blends of a size taken from the path, departure and approach legs straight.
+2. The arm is solved on a grid of the path and the joint path's derivatives along it taken
+   from the Jacobian (joints.py).
+3. The time-optimal law under every joint's velocity and acceleration limit is found on that
+   grid (timelaw.py); the default law is it, smoothed, and stretched uniformly as far as the
+   smoothing needs ("scale down the overall velocity of the path", Craig 7.41). A duration
+   clause scales a law; `where duration` warps the law's clock segment by segment.
+4. The law is checked on the grid (the same verdict at any path-update rate), then the arm is
+   solved at the samples, its rates and accelerations computed from the law exactly.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from ...errors import AlmoveError, BranchSwitch, LimitError, PlanningError, Span
+from ..limits import LIMIT_RTOL, Violation, worst
+from ..plan import Motion, Profile, SampledSegment, Space, sample_times
+from ..request import Limits, Relation
+from . import timelaw
+from .geometry import Pose, ToolPath, build_path, has_half_turn, pose_step
+from .joints import JointPath, rmrc
+from .notes import limit_error, motion_notes
+
+#: The law is planned against these fractions of the velocity and acceleration limits, so that
+#: between grid points (where it is not checked) it stays within the limits themselves.
+PLANNING_MARGIN = (0.998, 0.995)
+SMOOTHING = 0.06  # the box filter's width, as a fraction of the time-optimal duration
+
+
+@dataclass(frozen=True, eq=False)
+class CartesianRequest:
+    """A Cartesian motion through ``poses`` (station frames; row 0 the start)."""
+
+    arm: str
+    line: int
+    poses: tuple[Pose, ...]
+    start_q: np.ndarray
+    t0: float
+    limits: Limits
+    rate: float
+    profile: Profile
+    circular: bool = False
+    duration: object = None  # a DurationSpec
+    pinned: tuple[float | None, ...] = ()
+    speed: float | None = None  # [m/s], the tool's top speed
+    rmrc: bool = False
+    home: np.ndarray | None = None
+    span: Span | None = None
+    point_spans: tuple[Span | None, ...] = ()
+    point_names: tuple[str, ...] = ()  # "the start", "via point 1", ..., "the target"
+    target_joints: np.ndarray | None = None  # a joints(...) target, to be reached as given
+    tool_offset: Pose | None = None  # the path is a part's: the tool is at part * tool_offset
+    other_way: bool = False  # half turns of the tool the other way round
+    blend: float | None = None  # [m of path] `with blend`; None: from the path
+    legs: tuple[bool, bool] = (False, False)  # departure and approach legs
+
+    def between(self, segment: int) -> str:
+        names = self.point_names or tuple(f"path point {i}" for i in range(len(self.poses)))
+        return f"from {names[segment]} to {names[segment + 1]}"
+
+
+def plan_cartesian_motion(req: CartesianRequest, ik, kin, base, task_rows: slice):
+    """Plan and sample a Cartesian motion: (Motion, sample times). A straight-line half turn
+    of the tool can go either way round; the way the rotation's logarithm gives is tried first,
+    and if the arm cannot follow it (a limit, a branch switch, out of reach), the other."""
+    req = _without_repeats(req)
+    try:
+        return _plan(req, ik, kin, base, task_rows)
+    except AlmoveError as first:
+        if req.circular or not has_half_turn(req.poses):
+            raise
+        try:
+            return _plan(replace(req, other_way=True), ik, kin, base, task_rows)
+        except AlmoveError:
+            raise first from None
+
+
+def _without_repeats(req: CartesianRequest) -> CartesianRequest:
+    """Drop path points where the tool already is (the point before them), unless a `where
+    duration` is given there: a line of no length has nothing to blend or time."""
+    if req.circular:
+        return req
+    poses, pinned = req.poses, list(req.pinned or [None] * (len(req.poses) - 1))
+    keep = [0]
+    for i in range(1, len(poses)):
+        if pose_step(poses[keep[-1]], poses[i]) != (0.0, 0.0) or pinned[i - 1] is not None:
+            keep.append(i)
+    if len(keep) == len(poses):
+        return req
+    if len(keep) == 1:
+        keep.append(len(poses) - 1)  # a move to where the tool is: one segment of no motion
+    names = req.point_names
+
+    def kept(items):
+        return tuple(items[i] for i in keep if i < len(items)) if items else items
+    legs = (req.legs[0] and 1 in keep and names[1:2] == ("the departure point",),
+            req.legs[1] and len(poses) - 2 in keep)
+    return replace(req, poses=kept(poses), pinned=tuple(pinned[i - 1] for i in keep[1:]) if req.pinned else (),
+                   point_spans=kept(req.point_spans), point_names=kept(req.point_names), legs=legs)
+
+
+@dataclass(frozen=True, eq=False)
+class _Grid:
+    """The path on its grid: s, q, q', q'' and the tool speed per unit s."""
+
+    s: np.ndarray
+    q: np.ndarray
+    dq: np.ndarray
+    ddq: np.ndarray
+    tool_rate: np.ndarray  # |dp/ds| of the path's frame
+
+    def section(self, a: float, b: float) -> slice:
+        lo = int(np.searchsorted(self.s, a - 1e-12, side="left"))
+        hi = int(np.searchsorted(self.s, b + 1e-12, side="right"))
+        return slice(lo, hi)
+
+
+def _plan(req: CartesianRequest, ik, kin, base, rows: slice):
+    profile = req.profile
+    path = build_path(list(req.poses), req.circular, req.blend, profile is Profile.LSPB_EXACT,
+                      profile in (Profile.CUBIC, Profile.QUINTIC), req.legs, req.span, req.other_way,
+                      req.point_names)
+    spec = req.duration
+    joints = JointPath(path, ik, kin, base, rows, req.tool_offset, req.span, req.between)
+    if path.length <= 0:
+        return _in_place(req, spec)
+    s, q, dq, ddq = joints.on_grid(req.start_q)
+    tool_rate = np.linalg.norm(path.state(s).dpos, axis=1)
+    g = _Grid(s, q, dq, ddq, tool_rate)
+    free, fastest, shortest = _laws(req, path, g)
+    if req.pinned and any(p is not None for p in req.pinned):
+        law, asked = _pinned(req, path, g, free, fastest)
+    else:
+        law, asked = _timed(req, free, fastest, shortest, g)
+    law = _fitted(req, law, g, fixed=_fixed(spec, free.duration))
+    return _sampled(req, path, joints, law, asked, rows, kin)
+
+
+def _in_place(req: CartesianRequest, spec):
+    """A move to where the tool already is: no time, or the duration asked as a pause."""
+    duration = spec.value if spec is not None and spec.relation in (Relation.EQ, Relation.GE) else 0.0
+    times = sample_times(req.t0, duration, req.rate) if duration > 0 else np.array([req.t0])
+    q = np.tile(np.asarray(req.start_q, dtype=float), (len(times), 1))
+    zeros = np.zeros_like(q)
+    segment = SampledSegment(req.arm, Space.CARTESIAN, req.profile, req.t0, duration, times, q, zeros, zeros.copy(),
+                             span=req.span)
+    return Motion(req.arm, req.line, Space.CARTESIAN, req.profile, req.t0, duration, (segment,), span=req.span), times
+
+
+def _margined(limits: Limits) -> tuple[np.ndarray, np.ndarray]:
+    return limits.vmax * PLANNING_MARGIN[0], limits.amax * PLANNING_MARGIN[1]
+
+
+def _laws(req: CartesianRequest, path: ToolPath, g: _Grid, scale: np.ndarray | None = None):
+    """(the free law, the time-optimal law, the shortest duration any law of this profile may
+    take), each a Sequence over the path's sections (stretches between stops). ``scale`` (per
+    grid point, at most 1) slows the law where it is below 1: the limits there are taken times
+    scale (velocity) and scale^2 (acceleration)."""
+    vmax, amax = _margined(req.limits)
+    if scale is not None:
+        vmax, amax = vmax * scale[:, None], amax * (scale * scale)[:, None]
+    x_bound = None
+    if req.speed is not None:
+        with np.errstate(divide="ignore"):
+            x_bound = np.where(g.tool_rate > 0, req.speed**2 / np.maximum(g.tool_rate, 1e-300) ** 2, np.inf)
+    stops = path.points[list(path.stops)]
+    free, fastest = [], []
+    for a, b in zip(stops[:-1], stops[1:]):
+        part = g.section(a, b)
+        s = g.s[part] - g.s[part][0]
+        if len(s) < 2 or s[-1] <= 0:
+            continue
+        bound = None if x_bound is None else x_bound[part]
+        v_part, a_part = (vmax[part], amax[part]) if scale is not None else (vmax, amax)
+        plan = _planned(part, len(g.s))
+        law, _ = timelaw.fastest(s[plan], g.dq[part][plan], g.ddq[part][plan],
+                                 v_part if scale is None else v_part[plan],
+                                 a_part if scale is None else a_part[plan], None if bound is None else bound[plan])
+        law = law.scaled(max(_need(law, s, g.dq[part], g.ddq[part], v_part, a_part, 0.0)[0], 1.0))
+        fastest.append(law)
+        if req.profile in (Profile.CUBIC, Profile.QUINTIC):
+            shape = timelaw.rest_to_rest(req.profile.value, float(s[-1]), 1.0)
+            need = _need(shape, s, g.dq[part], g.ddq[part], v_part, a_part, 0.0)[0]
+            free.append(timelaw.Scaled(shape, need))
+        elif req.profile is Profile.TIME_OPTIMAL:
+            free.append(law)
+        else:
+            smooth = timelaw.Smoothed(law, SMOOTHING * law.duration)
+            need = _need(smooth, s, g.dq[part], g.ddq[part], v_part, a_part, 0.0, bound)[0]
+            free.append(timelaw.Scaled(smooth, max(need, 1.0)))
+    free_law, fastest_law = timelaw.Sequence(free), timelaw.Sequence(fastest)
+    shortest = free_law.duration if req.profile in (Profile.CUBIC, Profile.QUINTIC) else fastest_law.duration
+    return free_law, fastest_law, shortest
+
+
+def _planned(part: slice, n: int) -> np.ndarray:
+    """Of the grid points in ``part``, those the law is planned on (the even ones of the whole
+    grid; the odd ones are midpoints, checked only), as indices into the part."""
+    index = np.arange(part.start, min(part.stop, n))
+    return np.flatnonzero(index % 2 == 0)
+
+
+def _need(law: timelaw.Law, s, dq, ddq, vmax, amax, t0: float, x_bound=None) -> tuple[float, Violation | None]:
+    """The uniform stretch ``law`` needs to keep the joints within vmax, amax at the grid
+    points s (and the tool within its speed), and the worst violation (program time)."""
+    t = law.times_at(s)
+    _, sd, sdd = law.evaluate(t)
+    qd = dq * sd[:, None]
+    qdd = dq * sdd[:, None] + ddq * (sd * sd)[:, None]
+    dof = dq.shape[1]
+    n = len(s)
+    joint, when = np.tile(np.arange(dof), n), np.repeat(t + t0, dof)
+    needs = [("velocity", qd.ravel(), when, joint, np.broadcast_to(vmax, (n, dof)).ravel()),
+             ("acceleration", qdd.ravel(), when, joint, np.broadcast_to(amax, (n, dof)).ravel())]
+    factor, violation = worst(needs)
+    if x_bound is not None:
+        speed_need = float(np.max(np.sqrt(np.maximum(sd * sd, 0.0) / x_bound)))
+        factor = max(factor, speed_need)
+    return factor, violation
+
+
+def _fixed(spec, free_duration: float) -> bool:
+    """Whether the duration is fixed by a clause (`=`, or a `<=` the free law does not meet)."""
+    if spec is None or spec.relation is None:
+        return False
+    return spec.relation is Relation.EQ or (spec.relation is Relation.LE and free_duration > spec.value)
+
+
+def _timed(req: CartesianRequest, free, fastest, shortest: float, g: _Grid):
+    """The law the duration clause asks for, and the duration asked (for the stretch)."""
+    spec = req.duration
+    pinned = sum(p for p in (req.pinned or ()) if p is not None)
+    if spec is None or spec.relation is None:
+        return free, free.duration
+    total = spec.value
+    if spec.relation is Relation.GE:
+        return (free if free.duration >= total else timelaw.Scaled(free, total / free.duration)), total
+    if spec.relation is Relation.LE and free.duration <= total:
+        return free, total
+    if pinned and any(p is not None for p in req.pinned):
+        return _with_total(free, fastest, total), total
+    if total >= free.duration * (1 - 1e-12):
+        return timelaw.Scaled(free, total / free.duration), total
+    if total >= shortest * (1 - 1e-12) and req.profile not in (Profile.CUBIC, Profile.QUINTIC):
+        return timelaw.Scaled(fastest, total / fastest.duration), total
+    law = timelaw.Scaled(fastest if req.profile not in (Profile.CUBIC, Profile.QUINTIC) else free,
+                         total / shortest)
+    vmax, amax = req.limits.vmax, req.limits.amax
+    _, violation = _need(law, g.s, g.dq, g.ddq, vmax, amax, req.t0)
+    raise limit_error(req, violation, shortest, g.dq)
+
+
+PIN_ROUNDS = 40
+PIN_TOLERANCE = 1e-7  # relative: then the law's clock is warped to the times exactly
+
+
+def _pinned(req: CartesianRequest, path: ToolPath, g: _Grid, free, fastest):
+    """`where duration = T`: the segment that ends at that via point takes T (the tool passes
+    the via point, or the middle of its blend, at T); the other segments keep their free times,
+    or share what a duration clause leaves in proportion to them. Each segment's law is slowed
+    by lowering the limits on it (velocity times lambda, acceleration times lambda^2, lambda <= 1)
+    until its time is what is wanted, so the one law stays within the limits and continuous;
+    a segment that would need lambda > 1 cannot be that fast: a LimitError with the time that
+    fits."""
+    pins = np.array([np.nan if p is None else p for p in req.pinned], float)
+    pinned = ~np.isnan(pins)
+    base = np.diff(free.times_at(path.points))
+    spec = req.duration
+    wanted = base.copy()
+    asked = float(free.duration)
+    if spec is not None and spec.relation is not None:
+        asked = spec.value
+        rest = spec.value - float(np.nansum(pins))
+        fits = spec.relation is Relation.EQ or (spec.relation is Relation.LE and free.duration > spec.value) \
+            or (spec.relation is Relation.GE and free.duration < spec.value)
+        if fits and (~pinned).any():
+            if rest <= 0:
+                raise PlanningError(f"the pinned durations take {np.nansum(pins):.6g} s, which leaves no time of "
+                                    f"the {spec.value:.6g} s for the other segments", spec.span or req.span,
+                                    hint="shorten the `where duration`s or lengthen the motion")
+            wanted[~pinned] = base[~pinned] / base[~pinned].sum() * rest
+    else:
+        fits = False
+    if not fits:
+        wanted[~pinned] = np.nan  # free: as fast as the limits and the pinned segments allow
+    wanted[pinned] = pins[pinned]
+    segment = np.clip(np.searchsorted(path.points, g.s, side="right") - 1, 0, len(base) - 1)
+    given = ~np.isnan(wanted)
+    lam = np.ones(len(base))
+    lam[given] = np.minimum(base[given] / np.maximum(wanted[given], 1e-300), 1.0)
+    law = free
+    for _ in range(PIN_ROUNDS):
+        law = _laws(req, path, g, lam[segment])[0]
+        times = np.diff(law.times_at(path.points))
+        error = np.where(given, times / np.where(given, wanted, 1.0) - 1.0, 0.0)
+        if np.all(np.abs(error) <= PIN_TOLERANCE) or np.all((np.abs(error) <= PIN_TOLERANCE) | (lam >= 1.0)):
+            break
+        lam = np.where(given, np.minimum(lam * (1.0 + error), 1.0), 1.0)
+    times = np.diff(law.times_at(path.points))
+    wanted = np.where(given, wanted, times)
+    slow = times > wanted * (1 + 1e-6)
+    if slow.any():
+        k = int(np.flatnonzero(slow)[0])
+        fits = math.ceil(times[k] * 1000 * (1 + 1e-12)) / 1000
+        what = req.between(k)
+        # the joint that binds there: the fastest law, made that fast, shows it
+        fastest_times = np.diff(fastest.times_at(path.points))
+        trial = timelaw.Scaled(fastest, wanted[k] / fastest_times[k]) if fastest_times[k] > 0 else fastest
+        _, violation = _need(trial, g.s, g.dq, g.ddq, req.limits.vmax, req.limits.amax, req.t0)
+        joint = f"joint {violation.joint + 1} of {req.arm} would exceed its {violation.quantity} limit" \
+            if violation is not None else "the arm cannot move that fast"
+        span = req.point_spans[k + 1] if k + 1 < len(req.point_spans) else req.span
+        raise LimitError(f"the segment {what} cannot take {wanted[k]:.6g} s: {joint}; it needs at least "
+                         f"{times[k]:.6g} s", span, hint=f"give it `where duration = {fits:.3f}*seconds` or more",
+                         joint=None if violation is None else violation.joint,
+                         quantity="" if violation is None else violation.quantity)
+    try:
+        return timelaw.Warped(law, law.times_at(path.points), wanted), asked
+    except ValueError:
+        raise PlanningError("the `where duration`s cannot be met with a continuous velocity", req.span) from None
+
+
+def _fitted(req: CartesianRequest, law, g: _Grid, fixed: bool):
+    """The law checked on the grid against the limits themselves: a fixed duration that breaks
+    one is a LimitError; a free one is stretched uniformly until it fits."""
+    vmax, amax = req.limits.vmax, req.limits.amax
+    factor, violation = _need(law, g.s, g.dq, g.ddq, vmax, amax, req.t0)
+    if factor <= 1.0 + LIMIT_RTOL:
+        return law
+    if fixed or (req.pinned and any(p is not None for p in req.pinned)):
+        raise limit_error(req, violation, law.duration * factor, g.dq, pinned=not fixed)
+    return timelaw.Scaled(law, factor * (1 + 1e-9))
+
+
+def _sampled(req: CartesianRequest, path: ToolPath, joints: JointPath, law, asked: float, rows: slice, kin):
+    duration = law.duration
+    times = sample_times(req.t0, duration, req.rate)
+    s, sd, sdd = law.evaluate(times - req.t0)
+    if req.rmrc:
+        state = joints.local(s)
+        q = rmrc(kin, times, state.rot, state.pos, req.start_q, req.home, rows)
+        qd = np.gradient(q, times, axis=0, edge_order=2) if len(times) > 2 else np.zeros_like(q)
+        qdd = np.gradient(qd, times, axis=0, edge_order=2) if len(times) > 2 else np.zeros_like(q)
+    else:
+        q = joints.solve(s, req.start_q)
+        dq, ddq = joints.derivatives(s, q)
+        qd = dq * sd[:, None]
+        qdd = dq * sdd[:, None] + ddq * (sd * sd)[:, None]
+        qd[0] = qd[-1] = 0.0
+        _joints_target(req, q[-1])
+    bounds = req.t0 + law.times_at(path.points)
+    bounds[0], bounds[-1] = req.t0, req.t0 + duration
+    segments = []
+    for i, (a, b) in enumerate(zip(bounds[:-1], bounds[1:])):
+        mask = (times >= a - 1e-9) & (times <= b + 1e-9)
+        span = req.point_spans[i + 1] if i + 1 < len(req.point_spans) else req.span
+        segments.append(SampledSegment(req.arm, Space.CARTESIAN, req.profile, float(a), float(b - a), times[mask],
+                                       q[mask], qd[mask], qdd[mask], span=span))
+    stretch = duration / asked if asked > 0 else 1.0
+    notes = motion_notes(req, path, duration, asked)
+    motion = Motion(req.arm, req.line, Space.CARTESIAN, req.profile, req.t0, duration, tuple(segments),
+                    stretch=stretch, notes=tuple(notes), span=req.span)
+    return motion, times
+
+
+def _joints_target(req: CartesianRequest, reached: np.ndarray) -> None:
+    """A joints(...) target must be reached in that configuration, not just at its tool pose."""
+    if req.target_joints is None:
+        return
+    if np.max(np.abs(reached - req.target_joints)) > 1e-6:
+        raise BranchSwitch("the straight path reaches the target's tool pose in another configuration than "
+                           "the joints(...) asked for", req.span,
+                           hint="move in joint space (leave out 'linearly') to reach that configuration")
