@@ -1,10 +1,9 @@
 { A Cartesian pick-and-place on the PUMA 560: the part is lifted straight up 5 cm off the pick
   point (with departure), carried on a straight line and set down straight onto the place
-  point from 5 cm above it (with approach), turning a quarter turn on the way. Without via
-  points each of the three segments is a straight line with its own cubic time law, stopping at
-  the lift-off and set-down points; the 5 s are shared between them in proportion to their
-  lengths at the reference speeds. The part, affixed to the arm, follows the tool. The monitor
-  prints the tool every half second. }
+  point from 5 cm above it (with approach), turning a quarter turn on the way. The lift and the
+  set-down are straight to their ends; the corners at the lift-off and set-down points are
+  rounded on the travel side only, so the tool does not stop there. The part, affixed to the
+  arm, follows the tool. The monitor prints the tool every half second. }
 frame pick, place, part;
 time scalar next;
 pick <- frame(rot(xhat, 180*deg), vector(50, -20, 30)*cm);

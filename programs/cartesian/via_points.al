@@ -1,10 +1,11 @@
-{ Cartesian via points on the PUMA 560 (Craig 7.46, seeds/003 slide 7.39): the tool from A
+{ Cartesian via points on the PUMA 560 (Craig 7.4, seeds/003 slides 7.34-7.38): the tool from A
   through B and C to D, the corners of a 10 cm square in the station's y-z plane, each segment
-  pinned to 1 s. Three time laws:
-  - lspb (the default through via points): linear segments with parabolic blends per Cartesian
-    degree of freedom; via points are passed near, not through, and the summary line says how
-    near (the distance at the via point's time, an upper bound of the closest approach);
-  - lspb_exact: pseudo via points put each via point on a linear portion: passed exactly;
+  pinned to 1 s. Three ways through the corners:
+  - lspb (the default): straight lines, each corner rounded by a blend curve that starts 2 cm
+    (a fifth of the shorter neighbouring segment) before the via point and ends 2 cm after it;
+    the tool passes near the via point, at the middle of its blend at the pinned time, and the
+    summary line says how near;
+  - lspb_exact: blends that pass through the via points;
   - cubic: a straight line per segment, stopping at each via point.
   At each via point's time the monitor prints the distance from that via point and the
   joint rates (all zero where the cubic stops). }

@@ -33,7 +33,8 @@ from ...errors import CartesianUnreachable, PlanningError, Span
 ROTATION_LENGTH = 0.25  # [m/rad]: a radian of turning counts as this much path length
 STILL = 1e-12  # [m] and [rad]: two poses closer than this are one
 HALF_TURN_TOLERANCE = 1e-6  # [rad]: a turn this close to pi has two shortest ways
-DEFAULT_BLEND_FRACTION = 0.25  # of the shorter neighbouring segment
+DEFAULT_BLEND_FRACTION = 0.2  # of the shorter neighbouring segment,
+DEFAULT_BLEND_LARGEST = 0.03  # [m] and no more
 
 
 @dataclass(frozen=True, eq=False)
@@ -324,17 +325,13 @@ def build_path(poses: list[Pose], circular: bool, blend: float | None, exact: bo
                names: tuple[str, ...] = ()) -> ToolPath:
     """The tool path through ``poses`` (the start first). ``blend``: the blend length at each
     corner [m of path] (None: DEFAULT_BLEND_FRACTION of the shorter neighbouring segment; 0: a
-    sharp corner, where the tool stops); ``stop_at_via``: sharp corners everywhere. ``legs``:
+    sharp corner, where the tool stops; DEFAULT_BLEND_LARGEST at most); ``stop_at_via``: sharp corners everywhere. ``legs``:
     whether the first and last segments are departure and approach legs, kept straight to
     their ends: the blend at their corner lies wholly on the travel side."""
     if circular:
         piece = arc_piece(poses[0], poses[1], poses[2], span)
-        # the via point's s: the fraction of the sweep at which the circle passes it
-        r1 = poses[1].pos - piece.center
-        at = math.atan2(float(np.dot(np.cross(piece.radius_vector, r1), piece.normal)),
-                        float(np.dot(piece.radius_vector, r1))) % (2 * math.pi)
-        points = np.array([0.0, piece.length * at / piece.sweep if piece.sweep > 0 else 0.0, piece.length])
-        return ToolPath((piece,), np.zeros(1), piece.length, points, (0, 2), (), ("arc",))
+        # one segment, from the start to the target (the via point fixes the circle)
+        return ToolPath((piece,), np.zeros(1), piece.length, np.array([0.0, piece.length]), (0, 1), (), ("arc",))
     m = len(poses) - 1
     lines = [_segment_line(a, b, other_way) for a, b in zip(poses[:-1], poses[1:])]
     lengths = np.array([length for _, length in lines])
@@ -342,7 +339,8 @@ def build_path(poses: list[Pose], circular: bool, blend: float | None, exact: bo
     sharp = np.zeros(m + 1, bool)
     sharp[0] = sharp[m] = True
     for k in range(1, m):
-        size = DEFAULT_BLEND_FRACTION * min(lengths[k - 1], lengths[k]) if blend is None else blend
+        size = min(DEFAULT_BLEND_FRACTION * min(lengths[k - 1], lengths[k]), DEFAULT_BLEND_LARGEST) \
+            if blend is None else blend
         if stop_at_via or size <= 0:
             sharp[k] = True
             continue

@@ -17,21 +17,22 @@ def motion_notes(req, path, duration: float, asked: float) -> list[str]:
     spec = req.duration
     if spec is not None and spec.relation is not None and duration > asked * (1 + 1e-6):
         notes.append(f"stretched {duration / asked:.3f}x to stay within the joint limits")
-    misses = [(i, m) for i, m in enumerate(path.misses) if path.kinds and m > 0]
+    misses = [(i, m) for i, m in enumerate(path.misses) if m > 1e-9]
     if misses and any(k == "blend" for k in path.kinds):
         names = req.point_names[1:-1] if req.point_names else tuple(f"via point {i + 1}" for i in range(len(path.misses)))
         notes.append("passes " + ", ".join(f"{names[i]} within {m * 1000:.3g} mm" for i, m in misses))
     return notes
 
 
-def rate_peaks(rates: np.ndarray, ratio: float = 4.0) -> bool:
-    """Does a joint's rate along the path peak sharply (its largest more than ``ratio`` times its
-    mean)? The mark of a path that passes near a singularity (Craig 7.41)."""
-    mean = float(np.mean(np.abs(rates)))
+def rate_peaks(s: np.ndarray, rates: np.ndarray, ratio: float = 4.0) -> bool:
+    """Does a joint's rate along the path (per unit s, at the grid s) peak sharply (its largest
+    more than ``ratio`` times its mean over the path)? The mark of a path that passes near a
+    singularity (Craig 7.41)."""
+    mean = float(np.trapezoid(np.abs(rates), s) / (s[-1] - s[0])) if s[-1] > s[0] else 0.0
     return mean > 0 and float(np.max(np.abs(rates))) > ratio * mean
 
 
-def limit_error(req, v: Violation | None, shortest: float, dq: np.ndarray, pinned: bool = False) -> LimitError:
+def limit_error(req, v: Violation | None, shortest: float, s: np.ndarray, dq: np.ndarray, pinned: bool = False) -> LimitError:
     """The LimitError of a duration too short for the path: the joint, its time, value and limit,
     and the shortest duration that fits, rounded up to the millisecond (which runs)."""
     spec = req.duration
@@ -41,7 +42,7 @@ def limit_error(req, v: Violation | None, shortest: float, dq: np.ndarray, pinne
                           hint=f"allow more time: `with duration >= {fits:.3f}*seconds`")
     unit = req.limits.units[v.joint] + ("/s" if v.quantity == "velocity" else "/s^2")
     article = "an" if v.quantity[0] in "aeiou" else "a"
-    near = " (the path passes near a singularity of the arm)" if rate_peaks(dq[:, v.joint]) else ""
+    near = " (the path passes near a singularity of the arm)" if rate_peaks(s, dq[:, v.joint]) else ""
     if pinned:
         what = "with the `where duration`s given"
         hint = "give the pinned segments more time, or leave their durations to the planner"

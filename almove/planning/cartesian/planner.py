@@ -21,7 +21,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ...errors import AlmoveError, BranchSwitch, LimitError, PlanningError, Span
-from ..limits import LIMIT_RTOL, Violation, worst
+from ..limits import LIMIT_RTOL, Violation, sampled_needs, worst
 from ..plan import Motion, Profile, SampledSegment, Space, sample_times
 from ..request import Limits, Relation
 from . import timelaw
@@ -140,7 +140,10 @@ def _plan(req: CartesianRequest, ik, kin, base, rows: slice):
         law, asked = _pinned(req, path, g, free, fastest)
     else:
         law, asked = _timed(req, free, fastest, shortest, g)
-    law = _fitted(req, law, g, fixed=_fixed(spec, free.duration))
+    fixed = _fixed(spec, free.duration)
+    law = _fitted(req, law, g, fixed=fixed)
+    if req.rmrc:
+        law = _rmrc_fitted(req, joints, law, rows, kin, fixed)
     return _sampled(req, path, joints, law, asked, rows, kin)
 
 
@@ -188,7 +191,7 @@ def _laws(req: CartesianRequest, path: ToolPath, g: _Grid, scale: np.ndarray | N
         fastest.append(law)
         if req.profile in (Profile.CUBIC, Profile.QUINTIC):
             shape = timelaw.rest_to_rest(req.profile.value, float(s[-1]), 1.0)
-            need = _need(shape, s, g.dq[part], g.ddq[part], v_part, a_part, 0.0)[0]
+            need = _need(shape, s, g.dq[part], g.ddq[part], v_part, a_part, 0.0, bound)[0]
             free.append(timelaw.Scaled(shape, need))
         elif req.profile is Profile.TIME_OPTIMAL:
             free.append(law)
@@ -255,7 +258,7 @@ def _timed(req: CartesianRequest, free, fastest, shortest: float, g: _Grid):
                          total / shortest)
     vmax, amax = req.limits.vmax, req.limits.amax
     _, violation = _need(law, g.s, g.dq, g.ddq, vmax, amax, req.t0)
-    raise limit_error(req, violation, shortest, g.dq)
+    raise limit_error(req, violation, shortest, g.s, g.dq)
 
 
 PIN_ROUNDS = 40
@@ -336,8 +339,33 @@ def _fitted(req: CartesianRequest, law, g: _Grid, fixed: bool):
     if factor <= 1.0 + LIMIT_RTOL:
         return law
     if fixed or (req.pinned and any(p is not None for p in req.pinned)):
-        raise limit_error(req, violation, law.duration * factor, g.dq, pinned=not fixed)
+        raise limit_error(req, violation, law.duration * factor, g.s, g.dq, pinned=not fixed)
     return timelaw.Scaled(law, factor * (1 + 1e-9))
+
+
+def _rmrc_samples(req: CartesianRequest, joints: JointPath, law, rows: slice, kin):
+    times = sample_times(req.t0, law.duration, req.rate)
+    s = law.evaluate(times - req.t0)[0]
+    state = joints.local(s)
+    q = rmrc(kin, times, state.rot, state.pos, req.start_q, req.home, rows)
+    qd = np.gradient(q, times, axis=0, edge_order=2) if len(times) > 2 else np.zeros_like(q)
+    qdd = np.gradient(qd, times, axis=0, edge_order=2) if len(times) > 2 else np.zeros_like(q)
+    return times, q, qd, qdd
+
+
+def _rmrc_fitted(req: CartesianRequest, joints: JointPath, law, rows: slice, kin, fixed: bool):
+    """RMRC integrates at the samples, and a redundant arm's null-space motion adds to its
+    rates: its samples are checked, and a free duration stretched (at most 10 times) until they
+    fit; so RMRC's verdict, unlike IK's, depends on the path-update rate."""
+    for _ in range(10):
+        times, _, qd, qdd = _rmrc_samples(req, joints, law, rows, kin)
+        factor, violation = worst(sampled_needs(qd, qdd, times, req.limits.vmax, req.limits.amax))
+        if factor <= 1.0 + LIMIT_RTOL:
+            return law
+        if fixed:
+            raise limit_error(req, violation, law.duration * factor, times, qd)
+        law = timelaw.Scaled(law, factor * 1.002)
+    return law
 
 
 def _sampled(req: CartesianRequest, path: ToolPath, joints: JointPath, law, asked: float, rows: slice, kin):
@@ -345,15 +373,14 @@ def _sampled(req: CartesianRequest, path: ToolPath, joints: JointPath, law, aske
     times = sample_times(req.t0, duration, req.rate)
     s, sd, sdd = law.evaluate(times - req.t0)
     if req.rmrc:
-        state = joints.local(s)
-        q = rmrc(kin, times, state.rot, state.pos, req.start_q, req.home, rows)
-        qd = np.gradient(q, times, axis=0, edge_order=2) if len(times) > 2 else np.zeros_like(q)
-        qdd = np.gradient(qd, times, axis=0, edge_order=2) if len(times) > 2 else np.zeros_like(q)
+        times, q, qd, qdd = _rmrc_samples(req, joints, law, rows, kin)
     else:
         q = joints.solve(s, req.start_q)
         dq, ddq = joints.derivatives(s, q)
         qd = dq * sd[:, None]
         qdd = dq * sdd[:, None] + ddq * (sd * sd)[:, None]
+        at_rest = np.abs(sd) <= 1e-12 * max(path.length, 1e-300) / max(duration, 1e-300)
+        qd[at_rest] = 0.0  # the ends and the stops: at rest exactly, not by rounding
         qd[0] = qd[-1] = 0.0
         _joints_target(req, q[-1])
     bounds = req.t0 + law.times_at(path.points)

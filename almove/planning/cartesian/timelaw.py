@@ -44,6 +44,11 @@ class Law:
         s = np.asarray(s, dtype=float)
         if self.duration <= 0:
             return np.zeros_like(s)
+        t = self._search(s)
+        t = np.where(s <= 0, 0.0, t)
+        return np.where(s >= self.length, self.duration, t)
+
+    def _search(self, s: np.ndarray) -> np.ndarray:
         grid = np.linspace(0.0, self.duration, 8193)
         table = np.maximum.accumulate(self.evaluate(grid)[0])
         t = np.interp(s, table, grid)
@@ -78,6 +83,9 @@ class Scaled(Law):
     def __init__(self, law: Law, factor: float):
         self.law, self.factor = law, factor
         self.duration, self.length = law.duration * factor, law.length
+
+    def times_at(self, s):
+        return self.law.times_at(s) * self.factor
 
     def evaluate(self, t):
         k = self.factor
@@ -133,6 +141,17 @@ class Sequence(Law):
         self.ends = np.cumsum([law.duration for law in laws])
         self.offsets = np.cumsum([0.0] + [law.length for law in laws[:-1]])
         self.duration, self.length = float(self.ends[-1]), float(sum(law.length for law in laws))
+
+    def times_at(self, s):
+        s = np.atleast_1d(np.asarray(s, dtype=float))
+        ends = self.offsets + [law.length for law in self.laws]
+        i = np.clip(np.searchsorted(ends, s, side="left"), 0, len(self.laws) - 1)
+        starts = self.ends - [law.duration for law in self.laws]
+        out = np.empty_like(s)
+        for k in np.unique(i):
+            m = i == k
+            out[m] = starts[k] + self.laws[k].times_at(s[m] - self.offsets[k])
+        return out
 
     def evaluate(self, t):
         t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
