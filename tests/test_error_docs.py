@@ -8,7 +8,6 @@ from pathlib import Path
 import pytest
 
 import almove.errors
-import almove.planning.cartesian
 
 ROOT = Path(__file__).resolve().parent.parent
 PAGE = (ROOT / "docs" / "errors.md").read_text(encoding="utf-8")
@@ -30,5 +29,5 @@ def test_each_example_is_a_golden_program_with_that_message_and_status(name, cod
     golden = (ROOT / program).with_suffix(".golden").read_text(encoding="utf-8")
     assert golden.startswith(f"== exit {code}\n")
     assert f": error: {message.replace(chr(92) + '|', '|')}\n" in golden
-    cls = getattr(almove.errors, name, None) or getattr(almove.planning.cartesian, name)
+    cls = getattr(almove.errors, name)
     assert cls.exit_code == int(code)

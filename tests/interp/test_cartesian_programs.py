@@ -20,7 +20,7 @@ import pytest
 import almove
 from almove.errors import (EXIT_RUNTIME, EXIT_STATIC, ExecutionError, IKError, LimitError,
                            PlanningError, StaticError)
-from almove.planning.cartesian import BranchSwitch, CartesianUnreachable
+from almove.errors import BranchSwitch, CartesianUnreachable
 
 TOL = 1e-9
 
