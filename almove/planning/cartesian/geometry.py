@@ -372,7 +372,8 @@ def build_path(poses: list[Pose], circular: bool, blend: float | None, exact: bo
             coeffs, blend_length = corner_blend(lines[k - 1][0], direction, before[k], after[k], exact)
             piece = PolynomialPiece("blend", a, coeffs, blend_length)
             pieces.append(piece)
-            mid = s + blend_length / 2
+            # the path point's s: the middle of its blend, or where a straight leg ends
+            mid = s + (0.0 if before[k] == 0 else blend_length if after[k] == 0 else blend_length / 2)
             points.append(mid)
             misses.append(_closest(piece, a.pos))
             s += blend_length

@@ -16,8 +16,8 @@ import pinocchio as pin
 from ...errors import BranchSwitch, CartesianUnreachable, IKError, Span
 from .geometry import PathState, Pose, ToolPath
 
-SPACING = 0.005  # [m of path] between grid points along a piece
-PIECE_POINTS = 12  # at least this many grid intervals per piece
+SPACING = 0.004  # [m of path] between grid points along a piece
+PIECE_POINTS = 16  # at least this many grid intervals per piece
 MAX_STEP = 0.02  # [rad or m]: grid intervals where a joint moves more are halved
 REFINE_ROUNDS = 3
 MAX_GRID = 20000
@@ -77,8 +77,7 @@ class JointPath:
 
     def on_grid(self, start_q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(s, q, q', q'') on a grid fine enough that no joint moves more than MAX_STEP between
-        neighbouring points (halving the intervals where one does), with the midpoints of its
-        intervals: the even points are the grid the law is planned on, all are checked."""
+        neighbouring points (halving the intervals where one does)."""
         s = grid(self.path)
         q = self.solve(s, start_q)
         for _ in range(REFINE_ROUNDS):
@@ -89,12 +88,13 @@ class JointPath:
             s = np.sort(np.concatenate([s, 0.5 * (s[:-1] + s[1:])[coarse]]))
             q = self.solve(s, start_q)
         self._branches(s, q)
-        # and the midpoints, where the law is checked too
-        fine = np.empty(2 * len(s) - 1)
-        fine[0::2], fine[1::2] = s, 0.5 * (s[:-1] + s[1:])
-        q = self.solve(fine, start_q)
-        dq, ddq = self.derivatives(fine, q)
-        return fine, q, dq, ddq
+        dq, ddq = self.derivatives(s, q)
+        return s, q, dq, ddq
+
+    def at(self, s: np.ndarray, start_q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(q, q', q'') at the increasing values s."""
+        q = self.solve(s, start_q)
+        return (q, *self.derivatives(s, q))
 
     def _branches(self, s: np.ndarray, q: np.ndarray) -> None:
         i = find_branch_switch(self, s, q)

@@ -31,7 +31,7 @@ from .notes import limit_error, motion_notes
 
 #: The law is planned against these fractions of the velocity and acceleration limits, so that
 #: between grid points (where it is not checked) it stays within the limits themselves.
-PLANNING_MARGIN = (0.998, 0.995)
+PLANNING_MARGIN = (0.995, 0.99)
 SMOOTHING = 0.06  # the box filter's width, as a fraction of the time-optimal duration
 
 
@@ -109,13 +109,24 @@ def _without_repeats(req: CartesianRequest) -> CartesianRequest:
 
 @dataclass(frozen=True, eq=False)
 class _Grid:
-    """The path on its grid: s, q, q', q'' and the tool speed per unit s."""
+    """The path on its grid: s, q, q', q'' and the tool speed per unit s (|dp/ds| of the
+    path's frame)."""
 
     s: np.ndarray
     q: np.ndarray
     dq: np.ndarray
     ddq: np.ndarray
-    tool_rate: np.ndarray  # |dp/ds| of the path's frame
+    path: ToolPath
+
+    @property
+    def tool_rate(self) -> np.ndarray:
+        return np.linalg.norm(self.path.state(self.s).dpos, axis=1)
+
+    def with_points(self, s, q, dq, ddq) -> _Grid:
+        """The grid with more points."""
+        order = np.argsort(np.concatenate([self.s, s]), kind="stable")
+        merged = [np.concatenate([a, b])[order] for a, b in ((self.s, s), (self.q, q), (self.dq, dq), (self.ddq, ddq))]
+        return _Grid(*merged, self.path)
 
     def section(self, a: float, b: float) -> slice:
         lo = int(np.searchsorted(self.s, a - 1e-12, side="left"))
@@ -132,10 +143,13 @@ def _plan(req: CartesianRequest, ik, kin, base, rows: slice):
     joints = JointPath(path, ik, kin, base, rows, req.tool_offset, req.span, req.between)
     if path.length <= 0:
         return _in_place(req, spec)
-    s, q, dq, ddq = joints.on_grid(req.start_q)
-    tool_rate = np.linalg.norm(path.state(s).dpos, axis=1)
-    g = _Grid(s, q, dq, ddq, tool_rate)
-    free, fastest, shortest = _laws(req, path, g)
+    g = _Grid(*joints.on_grid(req.start_q), path)
+    for _ in range(CHECK_ROUNDS):
+        free, fastest, shortest = _laws(req, path, g)
+        between = _overshoots(req, joints, g, (free, fastest))
+        if between is None:
+            break
+        g = g.with_points(*between)
     if req.pinned and any(p is not None for p in req.pinned):
         law, asked = _pinned(req, path, g, free, fastest)
     else:
@@ -144,7 +158,47 @@ def _plan(req: CartesianRequest, ik, kin, base, rows: slice):
     law = _fitted(req, law, g, fixed=fixed)
     if req.rmrc:
         law = _rmrc_fitted(req, joints, law, rows, kin, fixed)
-    return _sampled(req, path, joints, law, asked, rows, kin)
+    for _ in range(12):
+        motion, times = _sampled(req, path, joints, law, asked, rows, kin)
+        qd = np.concatenate([seg.qd for seg in motion.segments])
+        qdd = np.concatenate([seg.qdd for seg in motion.segments])
+        when = np.concatenate([seg.times for seg in motion.segments])
+        factor, violation = worst(sampled_needs(qd, qdd, when, req.limits.vmax, req.limits.amax))
+        if factor <= 1.0 + LIMIT_RTOL or req.rmrc:
+            break
+        # Between the grid's points the law may exceed a limit by a little (well under a
+        # percent): the samples show it. A free duration is stretched for them; a fixed one
+        # is left to the execution's check, which names the sample.
+        if fixed:
+            break
+        law = timelaw.Scaled(law, factor * (1 + 1e-3))
+    return motion, times
+
+
+CHECK_ROUNDS = 4
+
+
+def _overshoots(req: CartesianRequest, joints: JointPath, g: _Grid, laws):
+    """The midpoints of the grid's intervals at which one of the laws breaks a limit (the law
+    is planned on the grid's points, and between them it may cross a bound), with their q, q',
+    q'': to be added to the grid; None where every midpoint keeps the limits."""
+    mids = 0.5 * (g.s[:-1] + g.s[1:])
+    inside = mids > g.s[:-1]
+    mids = mids[inside]
+    if not len(mids):
+        return None
+    q, dq, ddq = joints.at(mids, req.start_q)
+    vmax, amax = req.limits.vmax, req.limits.amax
+    bad = np.zeros(len(mids), bool)
+    for law in laws:
+        t = law.times_at(mids)
+        _, sd, sdd = law.evaluate(t)
+        qd = dq * sd[:, None]
+        qdd = dq * sdd[:, None] + ddq * (sd * sd)[:, None]
+        bad |= np.any(np.abs(qd) > vmax * (1 + LIMIT_RTOL), axis=1) | np.any(np.abs(qdd) > amax * (1 + LIMIT_RTOL), axis=1)
+    if not bad.any():
+        return None
+    return mids[bad], q[bad], dq[bad], ddq[bad]
 
 
 def _in_place(req: CartesianRequest, spec):
@@ -183,11 +237,7 @@ def _laws(req: CartesianRequest, path: ToolPath, g: _Grid, scale: np.ndarray | N
             continue
         bound = None if x_bound is None else x_bound[part]
         v_part, a_part = (vmax[part], amax[part]) if scale is not None else (vmax, amax)
-        plan = _planned(part, len(g.s))
-        law, _ = timelaw.fastest(s[plan], g.dq[part][plan], g.ddq[part][plan],
-                                 v_part if scale is None else v_part[plan],
-                                 a_part if scale is None else a_part[plan], None if bound is None else bound[plan])
-        law = law.scaled(max(_need(law, s, g.dq[part], g.ddq[part], v_part, a_part, 0.0)[0], 1.0))
+        law, _ = timelaw.fastest(s, g.dq[part], g.ddq[part], v_part, a_part, bound)
         fastest.append(law)
         if req.profile in (Profile.CUBIC, Profile.QUINTIC):
             shape = timelaw.rest_to_rest(req.profile.value, float(s[-1]), 1.0)
@@ -202,13 +252,6 @@ def _laws(req: CartesianRequest, path: ToolPath, g: _Grid, scale: np.ndarray | N
     free_law, fastest_law = timelaw.Sequence(free), timelaw.Sequence(fastest)
     shortest = free_law.duration if req.profile in (Profile.CUBIC, Profile.QUINTIC) else fastest_law.duration
     return free_law, fastest_law, shortest
-
-
-def _planned(part: slice, n: int) -> np.ndarray:
-    """Of the grid points in ``part``, those the law is planned on (the even ones of the whole
-    grid; the odd ones are midpoints, checked only), as indices into the part."""
-    index = np.arange(part.start, min(part.stop, n))
-    return np.flatnonzero(index % 2 == 0)
 
 
 def _need(law: timelaw.Law, s, dq, ddq, vmax, amax, t0: float, x_bound=None) -> tuple[float, Violation | None]:
