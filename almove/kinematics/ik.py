@@ -139,6 +139,32 @@ class InverseKinematics:
                 out[i] = self._sample(rots, positions, i, out[i - 1] if i else start)
         return out
 
+    def follow(self, rots: np.ndarray, positions: np.ndarray, start: np.ndarray) -> np.ndarray:
+        """A sequence of poses, each solved from the solution before by Newton steps with the
+        least-norm correction: for a redundant arm, the path of resolved motion rate control,
+        whose joint rates are J^+ times the tool's."""
+        out = np.empty((len(positions), self.model.dof))
+        previous = np.asarray(start, dtype=float)
+        for i in range(len(positions)):
+            q, ok = self._newton(rots[i:i + 1], positions[i:i + 1], previous[None])
+            if not ok[0] or not np.all(self.model.within_limits(q[0])):
+                error = self._failure(rots[i], positions[i], previous, "the target is out of reach from the "
+                                      "configuration before it")
+                error.index = i
+                raise error
+            out[i] = previous = q[0]
+        return out
+
+    def refine(self, rots: np.ndarray, positions: np.ndarray, guess: np.ndarray) -> np.ndarray:
+        """Each guess moved onto its pose by least-norm Newton steps (all at once)."""
+        q, ok = self._newton(rots, positions, np.asarray(guess, dtype=float))
+        if not ok.all():
+            i = int(np.flatnonzero(~ok)[0])
+            error = self._failure(rots[i], positions[i], guess[i], "the target is out of reach")
+            error.index = i
+            raise error
+        return q
+
     def _predict(self, q: np.ndarray, rot: np.ndarray, pos: np.ndarray) -> np.ndarray:
         """q moved by one damped Newton step toward the target pose (rot, pos)."""
         rows = self.model.task_space.rows

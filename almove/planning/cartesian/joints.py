@@ -43,6 +43,11 @@ class JointPath:
                  span: Span | None, between):
         self.path, self.ik, self.kin, self.base, self.rows = path, ik, kin, base, rows
         self.offset, self.span, self.between = offset, span, between
+        dof = kin.model.dof
+        #: A redundant arm's pose does not fix its joints: its path is the least-norm one,
+        #: followed along the grid, and other points of it are taken from the grid.
+        self.redundant = len(range(6)[rows]) < dof
+        self._known: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
     def local(self, s: np.ndarray) -> PathState:
         """The tool's path at s in the arm's base frame."""
@@ -55,6 +60,8 @@ class JointPath:
         """q at s (increasing), each from the one before, on the start's branch."""
         state = self.local(s)
         try:
+            if self.redundant:
+                return self._least_norm(s, state, np.asarray(start_q, dtype=float))
             return self.ik.solve_path(state.rot, state.pos, np.asarray(start_q, dtype=float))
         except IKError as e:
             i = getattr(e, "index", 0)
@@ -65,6 +72,23 @@ class JointPath:
                 f"at [{p[0]:.6g}, {p[1]:.6g}, {p[2]:.6g}] m in the arm's base frame", self.span,
                 hint="both ends are reachable but not every point between them: move in joint space "
                      "(leave out 'linearly'), or add a via point that goes around") from None
+
+    def _least_norm(self, s: np.ndarray, state: PathState, start: np.ndarray) -> np.ndarray:
+        """A redundant arm along the path: on the grid, each point from the one before by
+        Newton steps with the least-norm correction (resolved motion rate control along s, so
+        that q' = J^+ x' is the path's own derivative); elsewhere, from the grid's cubic Hermite
+        interpolation (q and q' at its points) by least-norm Newton steps, which stay within
+        rounding of the grid's path whatever the spacing."""
+        if self._known is None:
+            return self.ik.follow(state.rot, state.pos, start)
+        gs, gq, gdq = self._known
+        k = np.clip(np.searchsorted(gs, s, side="right") - 1, 0, len(gs) - 2)
+        h = gs[k + 1] - gs[k]
+        u = ((s - gs[k]) / h)[:, None]
+        h = h[:, None]
+        guess = ((2 * u**3 - 3 * u**2 + 1) * gq[k] + (u**3 - 2 * u**2 + u) * h * gdq[k]
+                 + (-2 * u**3 + 3 * u**2) * gq[k + 1] + (u**3 - u**2) * h * gdq[k + 1])
+        return self.ik.refine(state.rot, state.pos, guess)
 
     def derivatives(self, s: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(q', q'') at s, given q there."""
@@ -89,6 +113,8 @@ class JointPath:
             q = self.solve(s, start_q)
         self._branches(s, q)
         dq, ddq = self.derivatives(s, q)
+        if self.redundant:
+            self._known = (s, q, dq)
         return s, q, dq, ddq
 
     def at(self, s: np.ndarray, start_q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

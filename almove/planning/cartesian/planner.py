@@ -246,12 +246,44 @@ def _laws(req: CartesianRequest, path: ToolPath, g: _Grid, scale: np.ndarray | N
         elif req.profile is Profile.TIME_OPTIMAL:
             free.append(law)
         else:
-            smooth = timelaw.Smoothed(law, SMOOTHING * law.duration)
-            need = _need(smooth, s, g.dq[part], g.ddq[part], v_part, a_part, 0.0, bound)[0]
-            free.append(timelaw.Scaled(smooth, max(need, 1.0)))
+            free.append(_smooth(law, s, g.dq[part], g.ddq[part], v_part, a_part, bound))
     free_law, fastest_law = timelaw.Sequence(free), timelaw.Sequence(fastest)
     shortest = free_law.duration if req.profile in (Profile.CUBIC, Profile.QUINTIC) else fastest_law.duration
     return free_law, fastest_law, shortest
+
+
+SMOOTH_ROUNDS = 6
+
+
+def _smooth(law: timelaw.Pieces, s, dq, ddq, vmax, amax, bound):
+    """The time-optimal law, box-filtered: where the average runs faster than the limits allow
+    (braking into a corner, the filter's average lies above the dip), the time-optimal law is
+    planned again with the limits there lowered by what the smoothed law exceeds them by, a few
+    rounds; what is left is taken off by stretching the whole law."""
+    scale = np.ones(len(s))
+    width = SMOOTHING * law.duration
+    vmax, amax = np.broadcast_to(vmax, dq.shape), np.broadcast_to(amax, dq.shape)
+    smooth = timelaw.Smoothed(law, width)
+    for _ in range(SMOOTH_ROUNDS):
+        need = _point_needs(smooth, s, dq, ddq, vmax, amax, bound)
+        if need.max() <= 1.0:
+            break
+        scale = scale / np.maximum(need, 1.0) ** 1.5
+        fast, _ = timelaw.fastest(s, dq, ddq, vmax * scale[:, None], amax * (scale * scale)[:, None], bound)
+        smooth = timelaw.Smoothed(fast, width)
+    need = _need(smooth, s, dq, ddq, vmax, amax, 0.0, bound)[0]
+    return timelaw.Scaled(smooth, max(need, 1.0))
+
+
+def _point_needs(law, s, dq, ddq, vmax, amax, x_bound=None) -> np.ndarray:
+    """Per grid point, the stretch ``law`` needs there (1 or less where it fits)."""
+    _, sd, sdd = law.evaluate(law.times_at(s))
+    qd = dq * sd[:, None]
+    qdd = dq * sdd[:, None] + ddq * (sd * sd)[:, None]
+    need = np.maximum(np.max(np.abs(qd) / vmax, axis=1), np.sqrt(np.max(np.abs(qdd) / amax, axis=1)))
+    if x_bound is not None:
+        need = np.maximum(need, np.sqrt(sd * sd / x_bound))
+    return need
 
 
 def _need(law: timelaw.Law, s, dq, ddq, vmax, amax, t0: float, x_bound=None) -> tuple[float, Violation | None]:
