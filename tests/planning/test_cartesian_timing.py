@@ -136,7 +136,7 @@ def _topp_ra_time(tr, limits_v, limits_a) -> float:
     path = toppra.SplineInterpolator(s, q)
     constraints = [toppra.constraint.JointVelocityConstraint(np.stack([-limits_v, limits_v], axis=1)),
                    toppra.constraint.JointAccelerationConstraint(np.stack([-limits_a, limits_a], axis=1))]
-    grid = np.linspace(0, s[-1], 1001)
+    grid = np.linspace(0, s[-1], 4001)
     return toppra.algorithm.TOPPRA(constraints, path, gridpoints=grid).compute_trajectory().duration
 
 
@@ -159,8 +159,5 @@ def test_free_time_near_topp_ra_and_time_optimal_within_three_percent(robot):
             model = models_of(session)["barm"]
             sub = type("T", (), {"t": tr.t[inside], "q": tr.q[inside]})
             out.append(m.duration / _topp_ra_time(sub, model.vmax, model.amax))
-    # the goal is 1.6x in every case; one Panda case of these takes 1.63x
-    assert max(ratios) <= 1.7 and float(np.median(ratios)) <= 1.3
-    # (the Panda is redundant: its IK samples drift in the null space off the least-norm joint path
-    # the law was planned on, so TOPP-RA on the samples can come out up to 2% shorter)
-    assert min(optimal) >= 0.97 and float(np.median(optimal)) <= 1.03 and max(optimal) <= 1.08
+    assert max(ratios) <= 1.6 and float(np.median(ratios)) <= 1.3
+    assert min(optimal) >= 0.99 and max(optimal) <= 1.03

@@ -17,7 +17,8 @@ from ...errors import BranchSwitch, CartesianUnreachable, IKError, Span
 from .geometry import PathState, Pose, ToolPath
 
 SPACING = 0.004  # [m of path] between grid points along a piece
-PIECE_POINTS = 16  # at least this many grid intervals per piece
+PIECE_POINTS = 16  # at least this many grid intervals per line or arc
+BLEND_POINTS = 64  # and per blend, whose curvature changes quickly
 MAX_STEP = 0.02  # [rad or m]: grid intervals where a joint moves more are halved
 REFINE_ROUNDS = 3
 MAX_GRID = 20000
@@ -27,9 +28,9 @@ def grid(path: ToolPath) -> np.ndarray:
     """Values of s covering every piece at SPACING or finer (piece ends included)."""
     parts = []
     bounds = path.piece_bounds()
-    for a, b in zip(bounds[:-1], bounds[1:]):
+    for a, b, kind in zip(bounds[:-1], bounds[1:], path.kinds):
         if b > a:
-            count = max(PIECE_POINTS, int(np.ceil((b - a) / SPACING)))
+            count = max(BLEND_POINTS if kind == "blend" else PIECE_POINTS, int(np.ceil((b - a) / SPACING)))
             parts.append(np.linspace(a, b, count + 1))
     if not parts:
         return np.array([0.0, path.length])
