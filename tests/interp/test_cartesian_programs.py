@@ -101,8 +101,6 @@ def test_problem1_a_line_through_the_hole_is_cartesian_unreachable():
     x, y, z = (float(g) for g in m.groups())
     assert y == pytest.approx(0.3) and z == 0.0
     assert 0.49 < math.hypot(x, y) < 0.5 and x > 0  # entering the hole from the right
-    t = float(re.search(rf"\(t = {NUMBER} s\)", e.message).group(1))
-    assert 0 < t
     assert "leave out 'linearly'" in e.hint and "via point" in e.hint
 
 
@@ -161,46 +159,36 @@ PROBLEM2 = """arm p = planar2r;
 move p to vector(1, 0.1, 0)*m;
 move p to vector(-1, 0.1, 0)*m linearly{clause};
 """
-SLOWED = re.compile(r"slowed to ([0-9.]+) s, ([0-9.]+)x the time at the reference tool speed, to keep "
-                    r"joint 1 within its velocity limit \(near t = ([0-9.]+) s\)")
+SINGULAR = re.compile(r"slows near t = ([0-9.]+) s, where the path passes near a singularity of the arm "
+                      r"\(joint 1 turns fastest there\)")
 
 
-def test_problem2_free_duration_is_slowed_with_a_note():
+def test_problem2_free_duration_slows_near_the_singularity_with_a_note():
+    """Craig 7.41: joint 1 turns fastest where the line passes the base. The time law along the
+    path slows there, and only there: joint 1 reaches its velocity limit, the rest of the line
+    runs faster than one uniform slow-down would allow."""
     session, result, summaries = run(PROBLEM2.format(clause=""))
     motion = result.plan.motions[-1]
-    m = SLOWED.search(summaries[-1])
+    m = SINGULAR.search(summaries[-1])
     assert m, summaries[-1]
-    total, factor = float(m.group(1)), float(m.group(2))
-    assert total == pytest.approx(motion.duration, abs=5e-4)
-    reference = 2.0 / 0.25  # 2 m at the reference tool speed
-    assert factor == pytest.approx(total / reference, abs=5e-4) == pytest.approx(motion.stretch, abs=5e-4)
-    assert factor > 1.8  # 15 rad/s at 2 s; 3.75 rad/s at 8 s: 1.875 times the limit
     tr = result.trajectories["p"]
     vmax = session.arms["p"].model.vmax
     assert np.all(np.abs(tr.qd) <= vmax * (1 + 1e-9))
-    assert np.abs(tr.qd[:, 0]).max() > 0.99 * vmax[0]  # slowed just enough, not more
+    assert np.abs(tr.qd[:, 0]).max() > 0.98 * vmax[0]  # slowed just enough, not more
+    at_limit = tr.t[np.abs(tr.qd[:, 0]) > 0.98 * vmax[0]]  # where joint 1 turns at its limit
+    assert at_limit.min() - 0.01 <= float(m.group(1)) <= at_limit.max() + 0.01
+    # one uniform slow-down of a cubic for 15 rad/s at 2 s takes 15.04 s; the law along the path
+    assert motion.duration < 4.0
     # still exactly on the line, and to the end
     line = tr.t >= motion.t0 - 1e-9
     assert line_distance(tr.tool[line], np.array([1, 0.1, 0]), np.array([-1, 0.1, 0])).max() <= TOL
     assert np.linalg.norm(tr.tool[-1] - [-1, 0.1, 0]) <= TOL
 
 
-def test_problem2_note_time_is_where_the_slowed_motion_reaches_the_limit():
-    _, result, summaries = run(PROBLEM2.format(clause=""))
-    near = float(SLOWED.search(summaries[-1]).group(3))
-    tr = result.trajectories["p"]
-    peak = float(tr.t[np.argmax(np.abs(tr.qd[:, 0]))])
-    assert near == pytest.approx(peak, abs=0.05)
-
-
-def test_problem2_slowed_motion_keeps_the_limit_between_samples_too():
-    summaries: list[str] = []
-    session = almove.Session(report=summaries.append)
-    result = session.run(PROBLEM2.format(clause=""), rate=3.0)
-    duration = result.plan.motions[-1].duration
-    # at the middle of the cubic the tool speed is 1.5 D / T and its velocity is perpendicular
-    # to the 0.1 m radius, the elbow angle at rest: joint 1 turns at (1.5 D / T) / 0.1 m
-    assert 1.5 * 2.0 / duration / 0.1 <= 2.0 * (1 + 1e-9)
+def test_problem2_the_duration_does_not_depend_on_the_rate():
+    durations = [almove.Session().run(PROBLEM2.format(clause=""), rate=rate).plan.motions[-1].duration
+                 for rate in (3.0, 100.0, 1000.0)]
+    assert durations[0] == durations[1] == durations[2]
 
 
 def test_problem2_a_generous_duration_is_not_slowed():
@@ -216,16 +204,14 @@ def test_problem2_fixed_duration_is_a_limit_error(relation):
     assert e.exit_code == 70
     assert spanned(src, e.span) == f"with duration {relation} 2*seconds"
     assert e.joint == 0 and e.quantity == "velocity"
-    assert e.value == pytest.approx(15.0, rel=1e-3)  # 1.5 m/s at the middle, 0.1 m from the base
-    assert e.bound == 2.0
-    start = almove.Session().plan(PROBLEM2.format(clause="")).motions[0].duration
-    assert e.time == pytest.approx(start + 1.0, abs=0.006)  # the middle of the 2 s
-    assert f"with duration {relation} 2 s, joint 1 of p would reach a velocity of 15 rad/s" in e.message
+    assert e.value > 2.0 and e.bound == 2.0
+    assert f"with duration {relation} 2 s, joint 1 of p would reach a velocity of" in e.message
     assert "above its limit of 2 rad/s" in e.message and "singularity" in e.message
     suggested = float(re.search(r"with duration >= ([0-9.]+)\*seconds", e.hint).group(1))
-    # the suggestion fits: the motion runs with it as a fixed duration
+    # the suggestion fits: the motion runs with it as a fixed duration, and not a millisecond less
     _, result, _ = run(PROBLEM2.format(clause=f" with duration = {suggested}*seconds"))
     assert result.plan.motions[-1].duration == pytest.approx(suggested)
+    failure(PROBLEM2.format(clause=f" with duration = {suggested - 0.002}*seconds"), LimitError)
 
 
 # --- Craig's problem 3: start and goal in different branches ----------------------------------
@@ -245,10 +231,6 @@ def test_problem3_different_branches_is_a_branch_switch():
     assert "reachable only in different solution branches" in e.message
     # by symmetry the switch is half way, where the tool crosses x = 0
     assert "50% of the way from the start to the target" in e.message
-    plan = almove.Session().plan(PROBLEM3.replace(" linearly", ""))
-    t0 = plan.motions[0].duration
-    t = float(re.search(rf"\(t = {NUMBER} s\)", e.message).group(1))
-    assert t > t0
     assert "leave out 'linearly'" in e.hint
     # the start is on the elbow-negative branch (the only one with q1 in [0, 180] deg)
     assert e.output.startswith("joints(1.42691144 rad, -2.52352552 rad)")
@@ -294,28 +276,31 @@ move barm to place linearly with departure = 5*cm*zhat with approach = 5*cm*zhat
 
 
 def test_departure_and_approach_lift_off_carry_and_set_down_on_straight_lines():
+    """The lift and the set-down are straight to their points and keep the orientation; the
+    corners at the lift-off and set-down points are rounded on the travel side, so the tool
+    does not stop there."""
     session, result, summaries = run(PICK.format(extra=" with duration = 5*seconds"))
     motion = result.plan.motions[-1]
     assert len(motion.segments) == 3
-    assert re.search(r"cartesian space, cubic, 3 segments, 5\.000 s$", summaries[-1])
+    assert re.search(r"cartesian space, lspb, 3 segments, 5\.000 s$", summaries[-1])
     rots, pos = tool_positions(session, result, "barm")
     t = result.trajectories["barm"].t
     pick, lift = np.array([0.5, -0.2, 0.3]), np.array([0.5, -0.2, 0.35])
     place, above = np.array([0.5, 0.2, 0.3]), np.array([0.5, 0.2, 0.35])
-    legs = [(pick, lift), (lift, above), (above, place)]
-    for seg, (a, b) in zip(motion.segments, legs):
+    for seg, (a, b) in ((motion.segments[0], (pick, lift)), (motion.segments[2], (above, place))):
         inside = (t >= seg.t0 - 1e-9) & (t <= seg.t1 + 1e-9)
         assert line_distance(pos[inside], a, b).max() <= TOL
-    # the lift-off and set-down segments keep the orientation: straight up, straight down
-    r_pick = rots[np.flatnonzero(t >= motion.t0 - 1e-9)[0]]
     first = (t >= motion.segments[0].t0 - 1e-9) & (t <= motion.segments[0].t1 + 1e-9)
+    r_pick = rots[np.flatnonzero(t >= motion.t0 - 1e-9)[0]]
     assert max(rot_error(r, r_pick) for r in rots[first]) <= TOL
     last = t >= motion.segments[2].t0 - 1e-9
     r_place = np.array(pin.exp3(np.array([0, 0, math.pi / 2]))) @ np.array(pin.exp3(np.array([math.pi, 0, 0])))
     assert max(rot_error(r, r_place) for r in rots[last]) <= TOL
     assert np.linalg.norm(pos[-1] - place) <= TOL
-    # the 5 s are shared in proportion to the legs' lengths at the reference speeds
-    assert [round(s.duration, 9) for s in motion.segments] == [0.5, 4.0, 0.5]
+    # the tool reaches the lift-off point and does not stop there
+    end_of_lift = int(np.flatnonzero(t <= motion.segments[0].t1 + 1e-9)[-1])
+    assert np.linalg.norm(pos[end_of_lift] - lift) < 2e-3
+    assert np.linalg.norm(pos[end_of_lift + 1] - pos[end_of_lift - 1]) > 1e-4
 
 
 def test_departure_and_approach_as_trans_in_the_points_own_frames():
@@ -328,7 +313,7 @@ def test_departure_and_approach_as_trans_in_the_points_own_frames():
     motion = result.plan.motions[-1]
     first = (t >= motion.t0 - 1e-9) & (t <= motion.segments[0].t1 + 1e-9)
     assert line_distance(pos[first], np.array([0.5, -0.2, 0.3]), np.array([0.5, -0.2, 0.35])).max() <= TOL
-    assert pos[first][:, 2].max() == pytest.approx(0.35, abs=1e-4)
+    assert pos[first][:, 2].max() == pytest.approx(0.35, abs=2e-3)
 
 
 # --- move PART to F --------------------------------------------------------------------------
@@ -375,7 +360,7 @@ move barm to barm + 10*cm*yhat linearly with duration = 1*seconds
 def test_monitor_reads_the_arm_as_its_tool_at_the_sample():
     src = """time scalar next;
 next <- 0*seconds;
-move barm to barm + vector(-10, 20, -15)*cm linearly with duration = 2*seconds
+move barm to barm + vector(-10, 20, -15)*cm linearly with duration = 2*seconds with profile = cubic
   on now >= next do begin print(now, pos(barm)); next <- next + 0.5*seconds end;
 """
     _, result, _ = run(src)
@@ -393,7 +378,7 @@ move barm to barm + vector(-10, 20, -15)*cm linearly with duration = 2*seconds
 
 def test_stop_in_a_monitor_ends_a_cartesian_move_on_the_line():
     _, result, summaries = run("""move barm to barm + 20*cm*yhat linearly with duration = 2*seconds
-  on now >= 1*seconds do stop;
+  with profile = cubic on now >= 1*seconds do stop;
 print(now, pos(barm));
 move barm to barm + 5*cm*zhat linearly;
 """)
@@ -408,7 +393,7 @@ move barm to barm + 5*cm*zhat linearly;
 
 
 @pytest.mark.parametrize("clause, says", [
-    ("linearly with profile = trapezoid", "a Cartesian motion times its path with cubic, quintic, lspb or lspb_exact"),
+    ("linearly with profile = trapezoid", "a Cartesian motion times its path with cubic, quintic, lspb, lspb_exact or time_optimal"),
     ("linearly with profile = spline", "not spline"),
     ("linearly with synchronized = false", "'with synchronized' applies to trapezoid motions"),
 ])

@@ -625,7 +625,7 @@ def test_here_outside_a_move():
      "point (this move has 0)"),
     ("move barm to station with speed = 1*m/seconds;", "'with speed' applies to Cartesian motion"),
     ("move barm to station linearly with profile = trapezoid;",
-     "a Cartesian motion times its path with cubic, quintic, lspb or lspb_exact, not trapezoid"),
+     "a Cartesian motion times its path with cubic, quintic, lspb, lspb_exact or time_optimal, not trapezoid"),
 ])
 def test_cartesian_clause_errors(src, message):
     from almove.interp.models import ModelCatalog

@@ -49,6 +49,8 @@ class JointPath:
         #: followed along the grid, and other points of it are taken from the grid.
         self.redundant = len(range(6)[rows]) < dof
         self._known: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        #: (s, q', the Jacobian's smallest singular value) on the grid
+        self.grid_derivatives: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
     def local(self, s: np.ndarray) -> PathState:
         """The tool's path at s in the arm's base frame."""
@@ -116,6 +118,8 @@ class JointPath:
         dq, ddq = self.derivatives(s, q)
         if self.redundant:
             self._known = (s, q, dq)
+        jac = self.kin.jacobians(q)[:, self.rows]
+        self.grid_derivatives = (s, dq, np.linalg.svd(jac, compute_uv=False)[:, -1])
         return s, q, dq, ddq
 
     def at(self, s: np.ndarray, start_q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -11,9 +11,21 @@ from ..limits import Violation
 from ..request import Relation
 
 
-def motion_notes(req, path, duration: float, asked: float) -> list[str]:
-    """How near each blended via point the path passes; how much longer than asked it runs."""
+def motion_notes(req, path, duration: float, asked: float, law=None, grid=None) -> list[str]:
+    """How much longer than asked the motion runs; where it passes near a singularity (a
+    joint's rate along the path peaks sharply there, and the timing slows for it); how near
+    each blended via point the path passes."""
     notes = []
+    if law is not None and grid is not None:
+        s, dq, smallest = grid
+        peaked = [j for j in range(dq.shape[1]) if rate_peaks(s, dq[:, j])]
+        i = int(np.argmin(smallest))
+        if peaked and near_singularity(smallest):
+            j = max(peaked, key=lambda j: float(np.abs(dq[i, j]) / req.limits.vmax[j]))
+            where = float(s[i])
+            t = req.t0 + float(law.times_at(np.array([where]))[0])
+            notes.append(f"slows near t = {t:.3f} s, where the path passes near a singularity of the arm "
+                         f"(joint {j + 1} turns fastest there)")
     spec = req.duration
     if spec is not None and spec.relation is not None and duration > asked * (1 + 1e-6):
         notes.append(f"stretched {duration / asked:.3f}x to stay within the joint limits")
@@ -24,6 +36,12 @@ def motion_notes(req, path, duration: float, asked: float) -> list[str]:
     return notes
 
 
+def near_singularity(smallest: np.ndarray, ratio: float = 0.3) -> bool:
+    """Does the path pass near a singularity: the Jacobian's smallest singular value falling
+    below ``ratio`` times its median along the path?"""
+    return len(smallest) > 2 and float(np.min(smallest)) < ratio * float(np.median(smallest))
+
+
 def rate_peaks(s: np.ndarray, rates: np.ndarray, ratio: float = 4.0) -> bool:
     """Does a joint's rate along the path (per unit s, at the grid s) peak sharply (its largest
     more than ``ratio`` times its mean over the path)? The mark of a path that passes near a
@@ -32,7 +50,7 @@ def rate_peaks(s: np.ndarray, rates: np.ndarray, ratio: float = 4.0) -> bool:
     return mean > 0 and float(np.max(np.abs(rates))) > ratio * mean
 
 
-def limit_error(req, v: Violation | None, shortest: float, s: np.ndarray, dq: np.ndarray, pinned: bool = False) -> LimitError:
+def limit_error(req, v: Violation | None, shortest: float, grid=None, pinned: bool = False) -> LimitError:
     """The LimitError of a duration too short for the path: the joint, its time, value and limit,
     and the shortest duration that fits, rounded up to the millisecond (which runs)."""
     spec = req.duration
@@ -42,7 +60,8 @@ def limit_error(req, v: Violation | None, shortest: float, s: np.ndarray, dq: np
                           hint=f"allow more time: `with duration >= {fits:.3f}*seconds`")
     unit = req.limits.units[v.joint] + ("/s" if v.quantity == "velocity" else "/s^2")
     article = "an" if v.quantity[0] in "aeiou" else "a"
-    near = " (the path passes near a singularity of the arm)" if rate_peaks(s, dq[:, v.joint]) else ""
+    singular = grid is not None and near_singularity(grid[2]) and rate_peaks(grid[0], grid[1][:, v.joint])
+    near = " (the path passes near a singularity of the arm)" if singular else ""
     if pinned:
         what = "with the `where duration`s given"
         hint = "give the pinned segments more time, or leave their durations to the planner"

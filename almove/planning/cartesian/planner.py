@@ -25,7 +25,7 @@ from ..limits import LIMIT_RTOL, Violation, sampled_needs, worst
 from ..plan import Motion, Profile, SampledSegment, Space, sample_times
 from ..request import Limits, Relation
 from . import timelaw
-from .geometry import Pose, ToolPath, build_path, has_half_turn, pose_step
+from .geometry import STILL, Pose, ToolPath, build_path, has_half_turn, pose_step
 from .joints import JointPath, rmrc
 from .notes import limit_error, motion_notes
 
@@ -117,6 +117,7 @@ class _Grid:
     dq: np.ndarray
     ddq: np.ndarray
     path: ToolPath
+    info: tuple | None = None  # (s, q', the Jacobian's smallest singular value) on the first grid
 
     @property
     def tool_rate(self) -> np.ndarray:
@@ -126,7 +127,7 @@ class _Grid:
         """The grid with more points."""
         order = np.argsort(np.concatenate([self.s, s]), kind="stable")
         merged = [np.concatenate([a, b])[order] for a, b in ((self.s, s), (self.q, q), (self.dq, dq), (self.ddq, ddq))]
-        return _Grid(*merged, self.path)
+        return _Grid(*merged, self.path, self.info)
 
     def section(self, a: float, b: float) -> slice:
         lo = int(np.searchsorted(self.s, a - 1e-12, side="left"))
@@ -141,9 +142,10 @@ def _plan(req: CartesianRequest, ik, kin, base, rows: slice):
                       req.point_names)
     spec = req.duration
     joints = JointPath(path, ik, kin, base, rows, req.tool_offset, req.span, req.between)
-    if path.length <= 0:
+    if path.length <= STILL:  # (a rounding error's length is no length)
         return _in_place(req, spec)
     g = _Grid(*joints.on_grid(req.start_q), path)
+    g = _Grid(g.s, g.q, g.dq, g.ddq, path, joints.grid_derivatives)
     for _ in range(CHECK_ROUNDS):
         free, fastest, shortest = _laws(req, path, g)
         between = _overshoots(req, joints, g, (free, fastest))
@@ -319,6 +321,11 @@ def _timed(req: CartesianRequest, free, fastest, shortest: float, g: _Grid):
     if spec is None or spec.relation is None:
         return free, free.duration
     total = spec.value
+    if total <= 0 and spec.relation is not Relation.GE:
+        raise LimitError(f"with duration {spec.relation.value} 0 s the tool has no time to move "
+                         f"{req.between(0) if len(req.poses) == 2 else 'along its path'}", spec.span or req.span,
+                         hint=f"allow it time: `with duration >= {_ceil_ms(shortest):.3f}*seconds`, or leave "
+                              "the duration to the planner")
     if spec.relation is Relation.GE:
         return (free if free.duration >= total else timelaw.Scaled(free, total / free.duration)), total
     if spec.relation is Relation.LE and free.duration <= total:
@@ -329,11 +336,15 @@ def _timed(req: CartesianRequest, free, fastest, shortest: float, g: _Grid):
         return timelaw.Scaled(free, total / free.duration), total
     if total >= shortest * (1 - 1e-12) and req.profile not in (Profile.CUBIC, Profile.QUINTIC):
         return timelaw.Scaled(fastest, total / fastest.duration), total
-    law = timelaw.Scaled(fastest if req.profile not in (Profile.CUBIC, Profile.QUINTIC) else free,
-                         total / shortest)
+    # The error names what breaks when the motion's own law is squeezed into the time asked.
+    law = timelaw.Scaled(free, total / free.duration)
     vmax, amax = req.limits.vmax, req.limits.amax
     _, violation = _need(law, g.s, g.dq, g.ddq, vmax, amax, req.t0)
-    raise limit_error(req, violation, shortest, g.s, g.dq)
+    raise limit_error(req, violation, shortest, g.info)
+
+
+def _ceil_ms(seconds: float) -> float:
+    return math.ceil(seconds * 1000 * (1 + 1e-12)) / 1000
 
 
 PIN_ROUNDS = 40
@@ -350,6 +361,12 @@ def _pinned(req: CartesianRequest, path: ToolPath, g: _Grid, free, fastest):
     fits."""
     pins = np.array([np.nan if p is None else p for p in req.pinned], float)
     pinned = ~np.isnan(pins)
+    lengths = np.diff(path.points)
+    for k in np.flatnonzero(pinned & (pins <= 0) & (lengths > 0)):
+        what = req.point_names[k + 1] if k + 1 < len(req.point_names) else f"path point {k + 1}"
+        raise LimitError(f"`where duration = 0 s` gives the tool no time to move {req.between(int(k))}",
+                         req.point_spans[k + 1] if k + 1 < len(req.point_spans) else req.span,
+                         hint=f"give the segment that ends at {what} some time, or leave its duration to the planner")
     base = np.diff(free.times_at(path.points))
     spec = req.duration
     wanted = base.copy()
@@ -414,7 +431,7 @@ def _fitted(req: CartesianRequest, law, g: _Grid, fixed: bool):
     if factor <= 1.0 + LIMIT_RTOL:
         return law
     if fixed or (req.pinned and any(p is not None for p in req.pinned)):
-        raise limit_error(req, violation, law.duration * factor, g.s, g.dq, pinned=not fixed)
+        raise limit_error(req, violation, law.duration * factor, g.info, pinned=not fixed)
     return timelaw.Scaled(law, factor * (1 + 1e-9))
 
 
@@ -438,7 +455,7 @@ def _rmrc_fitted(req: CartesianRequest, joints: JointPath, law, rows: slice, kin
         if factor <= 1.0 + LIMIT_RTOL:
             return law
         if fixed:
-            raise limit_error(req, violation, law.duration * factor, times, qd)
+            raise limit_error(req, violation, law.duration * factor, joints.grid_derivatives)
         law = timelaw.Scaled(law, factor * 1.002)
     return law
 
@@ -467,7 +484,7 @@ def _sampled(req: CartesianRequest, path: ToolPath, joints: JointPath, law, aske
         segments.append(SampledSegment(req.arm, Space.CARTESIAN, req.profile, float(a), float(b - a), times[mask],
                                        q[mask], qd[mask], qdd[mask], span=span))
     stretch = duration / asked if asked > 0 else 1.0
-    notes = motion_notes(req, path, duration, asked)
+    notes = motion_notes(req, path, duration, asked, law, joints.grid_derivatives)
     motion = Motion(req.arm, req.line, Space.CARTESIAN, req.profile, req.t0, duration, tuple(segments),
                     stretch=stretch, notes=tuple(notes), span=req.span)
     return motion, times
