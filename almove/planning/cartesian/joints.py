@@ -59,22 +59,38 @@ class JointPath:
             state = state.carried(self.offset)
         return state.seen_from(self.base)
 
-    def solve(self, s: np.ndarray, start_q: np.ndarray) -> np.ndarray:
-        """q at s (increasing), each from the one before, on the start's branch."""
-        state = self.local(s)
+    def solve(self, s: np.ndarray, start_q: np.ndarray, state: PathState | None = None) -> np.ndarray:
+        """q at s (increasing), each from the one before, on the start's branch (``state``:
+        the path's local state at s, if known)."""
+        state = self.local(s) if state is None else state
         try:
             if self.redundant:
                 return self._least_norm(s, state, np.asarray(start_q, dtype=float))
             return self.ik.solve_path(state.rot, state.pos, np.asarray(start_q, dtype=float))
         except IKError as e:
             i = getattr(e, "index", 0)
-            segment, fraction = self.path.where(float(s[i]))
-            p = state.pos[i]
+            where, p = self._edge(s, i, start_q) if i > 0 else (float(s[i]), state.pos[i])
+            segment, fraction = self.path.where(where)
             raise CartesianUnreachable(
                 f"the path leaves the arm's reach {fraction:.0%} of the way {self.between(segment)}, "
                 f"at [{p[0]:.6g}, {p[1]:.6g}, {p[2]:.6g}] m in the arm's base frame", self.span,
                 hint="both ends are reachable but not every point between them: move in joint space "
                      "(leave out 'linearly'), or add a via point that goes around") from None
+
+    def _edge(self, s: np.ndarray, i: int, start_q: np.ndarray) -> tuple[float, np.ndarray]:
+        """Where the path leaves the arm's reach between s[i - 1] (reached) and s[i] (not), by
+        bisection to a micrometre of path: (its s, the position there in the base frame)."""
+        inside, outside = float(s[i - 1]), float(s[i])
+        q = self.solve(s[:i], start_q)[-1]
+        while outside - inside > 1e-6:
+            middle = 0.5 * (inside + outside)
+            state = self.local(np.array([middle]))
+            try:
+                q = self.ik.solve(state.rot[0], state.pos[0], q)
+                inside = middle
+            except IKError:
+                outside = middle
+        return outside, self.local(np.array([outside])).pos[0]
 
     def _least_norm(self, s: np.ndarray, state: PathState, start: np.ndarray) -> np.ndarray:
         """A redundant arm along the path: on the grid, each point from the one before by
@@ -93,11 +109,12 @@ class JointPath:
                  + (-2 * u**3 + 3 * u**2) * gq[k + 1] + (u**3 - u**2) * h * gdq[k + 1])
         return self.ik.refine(state.rot, state.pos, guess)
 
-    def derivatives(self, s: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(q', q'') at s, given q there."""
-        state = self.local(s)
+    def derivatives(self, s: np.ndarray, q: np.ndarray, state: PathState | None = None,
+                    jac: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """(q', q'') at s, given q there (and the local state and Jacobians, if known)."""
+        state = self.local(s) if state is None else state
         rows = self.rows
-        jac = self.kin.jacobians(q)[:, rows]
+        jac = self.kin.jacobians(q)[:, rows] if jac is None else jac
         dq = joint_rates(jac, state.twist[:, rows])
         ddq = joint_rates(jac, state.twist_rate[:, rows] - self.kin.drifts(q, dq)[:, rows])
         return dq, ddq
@@ -115,17 +132,18 @@ class JointPath:
             s = np.sort(np.concatenate([s, 0.5 * (s[:-1] + s[1:])[coarse]]))
             q = self.solve(s, start_q)
         self._branches(s, q)
-        dq, ddq = self.derivatives(s, q)
+        jac = self.kin.jacobians(q)[:, self.rows]
+        dq, ddq = self.derivatives(s, q, jac=jac)
         if self.redundant:
             self._known = (s, q, dq)
-        jac = self.kin.jacobians(q)[:, self.rows]
         self.grid_derivatives = (s, dq, np.linalg.svd(jac, compute_uv=False)[:, -1])
         return s, q, dq, ddq
 
     def at(self, s: np.ndarray, start_q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(q, q', q'') at the increasing values s."""
-        q = self.solve(s, start_q)
-        return (q, *self.derivatives(s, q))
+        state = self.local(s)
+        q = self.solve(s, start_q, state)
+        return (q, *self.derivatives(s, q, state))
 
     def _branches(self, s: np.ndarray, q: np.ndarray) -> None:
         i = find_branch_switch(self, s, q)

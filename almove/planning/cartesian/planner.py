@@ -146,16 +146,26 @@ def _plan(req: CartesianRequest, ik, kin, base, rows: slice):
         return _in_place(req, spec)
     g = _Grid(*joints.on_grid(req.start_q), path)
     g = _Grid(g.s, g.q, g.dq, g.ddq, path, joints.grid_derivatives)
-    for _ in range(CHECK_ROUNDS):
+    for last in range(CHECK_ROUNDS, 0, -1):
         free, fastest, shortest = _laws(req, path, g)
-        between = _overshoots(req, joints, g, (free, fastest))
+        try:
+            if req.pinned and any(p is not None for p in req.pinned):
+                law, asked = _pinned(req, path, g, free, fastest)
+            else:
+                law, asked = _timed(req, free, fastest, shortest, g)
+            checked, failed = law, None
+        except LimitError as e:
+            checked, failed = fastest, e  # the shortest time is the fastest law's: check it first
+        # The law keeps the limits at the grid's points; between them it may cross one, where
+        # it runs near a limit: the midpoints where it does join the grid, and all is planned
+        # again on it.
+        near = _need(checked, g.s, g.dq, g.ddq, req.limits.vmax, req.limits.amax, 0.0)[0] > NEAR_LIMIT
+        between = _overshoots(req, joints, g, (checked,)) if near and last > 1 else None
         if between is None:
+            if failed is not None:
+                raise failed
             break
         g = g.with_points(*between)
-    if req.pinned and any(p is not None for p in req.pinned):
-        law, asked = _pinned(req, path, g, free, fastest)
-    else:
-        law, asked = _timed(req, free, fastest, shortest, g)
     fixed = _fixed(spec, free.duration)
     law = _fitted(req, law, g, fixed=fixed)
     if req.rmrc:
@@ -178,6 +188,7 @@ def _plan(req: CartesianRequest, ik, kin, base, rows: slice):
 
 
 CHECK_ROUNDS = 4
+NEAR_LIMIT = 0.97  # a law that needs no more than this of any limit at the grid's points is checked no further
 
 
 def _overshoots(req: CartesianRequest, joints: JointPath, g: _Grid, laws):
@@ -467,8 +478,7 @@ def _sampled(req: CartesianRequest, path: ToolPath, joints: JointPath, law, aske
     if req.rmrc:
         times, q, qd, qdd = _rmrc_samples(req, joints, law, rows, kin)
     else:
-        q = joints.solve(s, req.start_q)
-        dq, ddq = joints.derivatives(s, q)
+        q, dq, ddq = joints.at(s, req.start_q)
         qd = dq * sd[:, None]
         qdd = dq * sdd[:, None] + ddq * (sd * sd)[:, None]
         at_rest = np.abs(sd) <= 1e-12 * max(path.length, 1e-300) / max(duration, 1e-300)

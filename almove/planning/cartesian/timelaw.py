@@ -49,14 +49,18 @@ class Law:
         return np.where(s >= self.length, self.duration, t)
 
     def _search(self, s: np.ndarray) -> np.ndarray:
-        grid = np.linspace(0.0, self.duration, 8193)
-        table = np.maximum.accumulate(self.evaluate(grid)[0])
-        t = np.interp(s, table, grid)
+        cells = 1024
+        table = getattr(self, "_table", None)
+        if table is None:
+            grid = np.linspace(0.0, self.duration, cells + 1)
+            table = self._table = (np.maximum.accumulate(self.evaluate(grid)[0]), grid)
+        t = np.interp(s, *table)
+        reach = self.duration / cells  # the interpolation is off by less than a cell
         for _ in range(3):
             value, rate, _ = self.evaluate(t)
             moving = rate > 1e-9 * max(self.length, 1e-300) / self.duration
             step = np.where(moving, (s - value) / np.where(moving, rate, 1.0), 0.0)
-            t = np.clip(t + np.clip(step, -self.duration / 4096, self.duration / 4096), 0.0, self.duration)
+            t = np.clip(t + np.clip(step, -reach, reach), 0.0, self.duration)
         return t
 
 
@@ -65,10 +69,41 @@ class Pieces(Law):
 
     def __init__(self, pieces: JointPieces, duration: float, length: float):
         self.pieces, self.duration, self.length = pieces, duration, length
+        degree = int(np.max(np.nonzero(pieces.coeffs.any(axis=0))[0], initial=0))
+        self._c = pieces.coeffs[:, :max(degree, 2) + 1]  # the powers in use
+        self._d1 = self._c[:, 1:] * np.arange(1, self._c.shape[1])
+        self._d2 = self._d1[:, 1:] * np.arange(1, self._d1.shape[1])
 
     def evaluate(self, t):
         tau = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
-        return self.pieces.evaluate(tau), self.pieces.evaluate(tau, 1), self.pieces.evaluate(tau, 2)
+        starts = self.pieces.starts
+        i = np.searchsorted(starts, tau, side="right") - 1
+        np.clip(i, 0, len(starts) - 1, out=i)
+        u = tau - starts[i]
+        out = []
+        for c in (self._c, self._d1, self._d2):
+            rows = c[i]
+            value = rows[:, -1].copy()
+            for k in range(c.shape[1] - 2, -1, -1):
+                value *= u
+                value += rows[:, k]
+            out.append(value)
+        return out[0], out[1], out[2]
+
+    def _search(self, s: np.ndarray) -> np.ndarray:
+        p = self.pieces
+        if p.coeffs[:, 3:].any():
+            return super()._search(s)
+        # s = c0 + c1 tau + c2 tau^2 on each piece: its root, without cancellation
+        starts_s = p.coeffs[:, 0]
+        i = np.clip(np.searchsorted(starts_s, s, side="right") - 1, 0, len(p.starts) - 1)
+        c0, c1, c2 = p.coeffs[i, 0], p.coeffs[i, 1], p.coeffs[i, 2]
+        d = np.maximum(s - c0, 0.0)
+        root = np.sqrt(np.maximum(c1 * c1 + 4 * c2 * d, 0.0))
+        denominator = c1 + root
+        tau = np.where(denominator > 0, 2 * d / np.where(denominator > 0, denominator, 1.0), 0.0)
+        ends = np.append(p.starts[1:], self.duration) - p.starts
+        return np.clip(p.starts[i] + np.minimum(tau, ends[i]), 0.0, self.duration)
 
     def scaled(self, factor: float) -> Pieces:
         """The same law run ``factor`` times slower, as pieces."""
