@@ -65,6 +65,13 @@ def plan_joint_motion(req: JointMotionRequest) -> Motion:
                                 req.span, hint="give a departure and an approach that move the tool")
     else:
         req = _without_repeats(req)
+    if req.profile is Profile.TIME_OPTIMAL:
+        if not np.any(np.diff(req.points, axis=0)):
+            req = replace(req, profile=Profile.TRAPEZOID)  # nowhere to go: as any profile does
+        else:
+            from .optimal import plan_time_optimal
+
+            return plan_time_optimal(req)
     if req.profile in (Profile.TRAPEZOID, Profile.LSPB, Profile.LSPB_EXACT):
         # A cruise rate or a blend acceleration of their own sets these profiles' minimum times.
         minimum = minimum_times(req.points, req.limits.bounded(req.cruise, req.blend))

@@ -12,7 +12,7 @@ import pytest
 
 import almove
 from almove.errors import LimitError
-from almove.planning.cartesian import timelaw
+from almove.planning import timelaw
 from almove.planning.cartesian.geometry import Pose, build_path
 
 toppra = pytest.importorskip("toppra")

@@ -24,7 +24,7 @@ from ...errors import AlmoveError, BranchSwitch, LimitError, PlanningError, Span
 from ..limits import LIMIT_RTOL, Violation, sampled_needs, worst
 from ..plan import Motion, Profile, SampledSegment, Space, sample_times
 from ..request import Limits, Relation
-from . import timelaw
+from .. import timelaw
 from .geometry import STILL, Pose, ToolPath, build_path, has_half_turn, pose_step
 from .joints import JointPath, rmrc
 from .notes import limit_error, motion_notes

@@ -24,8 +24,8 @@ import math
 
 import numpy as np
 
-from ..plan import JointPieces
-from ..profiles.polynomial import cubic, quintic
+from .plan import JointPieces
+from .profiles.polynomial import cubic, quintic
 
 
 class Law:
