@@ -16,7 +16,9 @@ measured (benchmarks/README.md says why each is set up this way):
    ``ikine_LM``, and a six-joint arm read from a URDF (numeric IK) against a plain Pinocchio
    damped-least-squares loop;
 3. minimum time through the 10 via points under 2 rad/s and 5 rad/s^2 against TOPP-RA, and
-   of 10 rest-to-rest moves between them against Ruckig;
+   of 10 rest-to-rest moves between them against Ruckig; the free and time-optimal durations of
+   random Cartesian via paths on the PUMA 560, UR5 and Panda against TOPP-RA on the same joint
+   path;
 4. compile latency of a 200-statement program, and ``almove check`` of the tour (wall time of
    the command);
 5. peak memory (tracemalloc) of a 10-minute program at 1 kHz, written as CSV, beside its time
@@ -296,6 +298,49 @@ def minimum_time_toppra() -> float | None:
     return float(solver.compute_trajectory().duration)
 
 
+def bench_cartesian_timing(rows: list, count: int = 8) -> None:
+    """Free and time-optimal durations of random Cartesian via paths (2 to 4 segments, points up
+    to 15 cm from the tool in each axis) against TOPP-RA's minimum on the joint path almove runs
+    (its samples at 1 kHz, parametrised by their length in joint space)."""
+    ta = peer("toppra")
+    if ta is None:
+        rows.append(("Cartesian via paths, free time", "", "TOPP-RA: not installed", ""))
+        return
+    import toppra.algorithm
+    import toppra.constraint
+
+    ta.setup_logging("WARNING")
+    rng = np.random.default_rng(2026)
+    ratios: dict[str, list[float]] = {"lspb": [], "time_optimal": []}
+    for robot in ("puma560", "ur5", "panda"):
+        for _ in range(count):
+            n = int(rng.integers(2, 5))
+            offsets = rng.uniform(-0.15, 0.15, (n, 3))
+            names = [f"p{i}" for i in range(n)]
+            source = f"frame {', '.join(names)};\n" + "".join(
+                f"{name} <- barm + vector({x:.4f}, {y:.4f}, {z:.4f})*m;\n" for name, (x, y, z) in zip(names, offsets))
+            source += f"move barm to {names[-1]} via {', '.join(names[:-1])} linearly with profile = {{}};"
+            for profile, out in ratios.items():
+                session = almove.Session(robot=robot)
+                result = session.run(source.format(profile), rate=RATE)
+                motion, trajectory = result.plan.motions[-1], result.trajectories["barm"]
+                inside = trajectory.t >= motion.t0
+                q = trajectory.q[inside]
+                steps = np.linalg.norm(np.diff(q, axis=0), axis=1)
+                q = q[np.concatenate([[True], steps > 1e-12])]
+                s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(q, axis=0), axis=1))])
+                arm = models_of(session)["barm"]
+                limits = [toppra.constraint.JointVelocityConstraint(np.stack([-arm.vmax, arm.vmax], axis=1)),
+                          toppra.constraint.JointAccelerationConstraint(np.stack([-arm.amax, arm.amax], axis=1))]
+                solver = toppra.algorithm.TOPPRA(limits, ta.SplineInterpolator(s, q), gridpoints=np.linspace(0, s[-1], 2001))
+                out.append(motion.duration / solver.compute_trajectory().duration)
+    for profile, label in (("lspb", "free time (the default law)"), ("time_optimal", "with profile = time_optimal")):
+        values = ratios[profile]
+        rows.append((f"Cartesian via paths, {label}, {len(values)} paths on 3 arms", "",
+                     "TOPP-RA on the same joint path",
+                     f"median {statistics.median(values):.3f}x, {min(values):.3f}x-{max(values):.3f}x"))
+
+
 # --- 4. compile latency -----------------------------------------------------------------------
 
 
@@ -340,8 +385,8 @@ def bench_memory(rows: list) -> None:
 
 def main() -> None:
     rows: list = []
-    for bench in (bench_joint_sampling, bench_cartesian, bench_minimum_time, bench_point_to_point, bench_compile,
-                  bench_memory):
+    for bench in (bench_joint_sampling, bench_cartesian, bench_cartesian_timing, bench_minimum_time,
+                  bench_point_to_point, bench_compile, bench_memory):
         bench(rows)
     header = ("work", "almove", "peer", "almove / peer")
     widths = [max(len(r[i]) for r in rows + [header]) for i in range(4)]
