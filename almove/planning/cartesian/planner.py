@@ -159,7 +159,7 @@ def _plan(req: CartesianRequest, ik, kin, base, rows: slice):
         # The law keeps the limits at the grid's points; between them it may cross one, where
         # it runs near a limit: the midpoints where it does join the grid, and all is planned
         # again on it.
-        near = _need(checked, g.s, g.dq, g.ddq, req.limits.vmax, req.limits.amax, 0.0)[0] > NEAR_LIMIT
+        near = _point_needs(checked, g.s, g.dq, g.ddq, req.limits.vmax, req.limits.amax).max() > NEAR_LIMIT
         between = _overshoots(req, joints, g, (checked,)) if near and last > 1 else None
         if between is None:
             if failed is not None:
