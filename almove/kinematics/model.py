@@ -188,7 +188,7 @@ class Kinematics:
             return times(tool[:3, :3]), pos, np.array(axes), np.array(origins)
         return times(tool[:3, :3]), pos
 
-    def jacobians(self, qs: np.ndarray) -> np.ndarray:
+    def jacobians(self, qs: np.ndarray, frames=None) -> np.ndarray:
         """The tool's Jacobian (N x 6 x dof, as :meth:`jacobian`) for each row of ``qs``: for
         a revolute joint about axis z through o, the column (z x (p - o), z); for a prismatic
         joint along z, (z, 0)."""
@@ -196,7 +196,7 @@ class Kinematics:
         chain = self._chain()
         if chain is None:
             return np.array([self.jacobian(q) for q in qs]).reshape(len(qs), 6, -1)
-        _, tool, axes, origins = self._chain_poses(qs, chain, joints=True)
+        _, tool, axes, origins = self._chain_poses(qs, chain, joints=True) if frames is None else frames
         out = np.zeros((len(qs), 6, len(axes)))
         for j, (_, _, revolute) in enumerate(chain[0]):
             if revolute:
@@ -209,7 +209,7 @@ class Kinematics:
                 out[:, :3, j] = axes[j]
         return out
 
-    def drifts(self, qs: np.ndarray, qds: np.ndarray) -> np.ndarray:
+    def drifts(self, qs: np.ndarray, qds: np.ndarray, frames=None) -> np.ndarray:
         """The tool's acceleration at zero joint acceleration, J'(q, qd) qd (N x 6: linear
         [m/s^2], angular [rad/s^2], axes as :meth:`jacobian`), for each row of ``qs`` and
         ``qds``: so that the tool's acceleration is J qdd + drift. For a chain of joints about
@@ -228,34 +228,41 @@ class Kinematics:
                                                         pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
                 out[i] = acc.vector
             return out
-        _, tool, axes, origins = self._chain_poses(qs, chain, joints=True)
+        _, tool, axes, origins = self._chain_poses(qs, chain, joints=True) if frames is None else frames
         n = len(qs)
         omega = np.zeros((n, 3))  # angular velocity of the link before joint j
         origin_velocity = np.zeros((n, 3))  # velocity of joint j's origin
         tool_velocity = np.zeros((n, 3))
         for j, (_, _, revolute) in enumerate(chain[0]):
-            r = tool - origins[j]
             if revolute:
-                tool_velocity += qds[:, j, None] * np.cross(axes[j], r)
+                tool_velocity += qds[:, j, None] * _cross(axes[j], tool - origins[j])
             else:
                 tool_velocity += qds[:, j, None] * axes[j]
         linear, angular = np.zeros((n, 3)), np.zeros((n, 3))
         for j, (_, _, revolute) in enumerate(chain[0]):
             if j > 0:  # the origin of joint j moves with the links before it
-                previous, kind = origins[j - 1], chain[0][j - 1][2]
-                origin_velocity = origin_velocity + np.cross(omega, origins[j] - previous)
-                if not kind:
+                origin_velocity = origin_velocity + _cross(omega, origins[j] - origins[j - 1])
+                if not chain[0][j - 1][2]:
                     origin_velocity = origin_velocity + qds[:, j - 1, None] * axes[j - 1]
             z, rate = axes[j], qds[:, j, None]
-            z_dot = np.cross(omega, z)
+            z_dot = _cross(omega, z)
             if revolute:
-                r = tool - origins[j]
-                linear += rate * (np.cross(z_dot, r) + np.cross(z, tool_velocity - origin_velocity))
+                linear += rate * (_cross(z_dot, tool - origins[j]) + _cross(z, tool_velocity - origin_velocity))
                 angular += rate * z_dot
                 omega = omega + rate * z
             else:
                 linear += rate * z_dot
         return np.hstack([linear, angular])
+
+    def joint_frames(self, qs: np.ndarray):
+        """For a chain of joints about or along frame axes: (the tool's position, each joint's
+        axis and origin) for each row of ``qs``, to share between :meth:`jacobians` and
+        :meth:`drifts`; None for other models."""
+        chain = self._chain()
+        if chain is None:
+            return None
+        _, tool, axes, origins = self._chain_poses(np.asarray(qs, dtype=float), chain, joints=True)
+        return None, tool, axes, origins
 
     def tool_poses(self, qs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Tool rotations (N x 3 x 3) and positions (N x 3) for each row of ``qs``."""
@@ -281,3 +288,12 @@ class Kinematics:
         points = [self._data.oMi[j].translation for j in range(1, self._pin.njoints)]
         points.append(self._data.oMf[self._tool].translation)
         return np.array(points)
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise cross products of N x 3 arrays (np.cross without its axis handling)."""
+    out = np.empty_like(a)
+    out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
+    out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
+    out[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    return out

@@ -24,6 +24,11 @@ NCOEF = DEGREE + 1
 SAMPLE_TOLERANCE = 1e-9  # [s]: sample times closer than this are one time
 
 
+def clip(x, low, high):
+    """np.clip without its wrapper's cost, which dominates on small arrays (time laws)."""
+    return np.minimum(np.maximum(x, low), high)
+
+
 def sample_times(t0: float, duration: float, rate: float) -> np.ndarray:
     """t0, t0 + 1/rate, ... and the exact end t0 + duration (never two samples closer than
     SAMPLE_TOLERANCE)."""

@@ -26,6 +26,7 @@ import numpy as np
 
 from .plan import JointPieces
 from .profiles.polynomial import cubic, quintic
+from .plan import clip as _clip
 
 
 class Law:
@@ -48,19 +49,23 @@ class Law:
         t = np.where(s <= 0, 0.0, t)
         return np.where(s >= self.length, self.duration, t)
 
+    def positions(self, t: np.ndarray) -> np.ndarray:
+        """s alone at times t."""
+        return self.evaluate(t)[0]
+
     def _search(self, s: np.ndarray) -> np.ndarray:
         cells = 1024
         table = getattr(self, "_table", None)
         if table is None:
             grid = np.linspace(0.0, self.duration, cells + 1)
-            table = self._table = (np.maximum.accumulate(self.evaluate(grid)[0]), grid)
+            table = self._table = (np.maximum.accumulate(self.positions(grid)), grid)
         t = np.interp(s, *table)
         reach = self.duration / cells  # the interpolation is off by less than a cell
         for _ in range(3):
             value, rate, _ = self.evaluate(t)
             moving = rate > 1e-9 * max(self.length, 1e-300) / self.duration
             step = np.where(moving, (s - value) / np.where(moving, rate, 1.0), 0.0)
-            t = np.clip(t + np.clip(step, -reach, reach), 0.0, self.duration)
+            t = _clip(t + _clip(step, -reach, reach), 0.0, self.duration)
         return t
 
 
@@ -75,7 +80,7 @@ class Pieces(Law):
         self._d2 = self._d1[:, 1:] * np.arange(1, self._d1.shape[1])
 
     def evaluate(self, t):
-        tau = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
+        tau = _clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
         starts = self.pieces.starts
         i = np.searchsorted(starts, tau, side="right") - 1
         np.clip(i, 0, len(starts) - 1, out=i)
@@ -96,14 +101,14 @@ class Pieces(Law):
             return super()._search(s)
         # s = c0 + c1 tau + c2 tau^2 on each piece: its root, without cancellation
         starts_s = p.coeffs[:, 0]
-        i = np.clip(np.searchsorted(starts_s, s, side="right") - 1, 0, len(p.starts) - 1)
+        i = _clip(np.searchsorted(starts_s, s, side="right") - 1, 0, len(p.starts) - 1)
         c0, c1, c2 = p.coeffs[i, 0], p.coeffs[i, 1], p.coeffs[i, 2]
         d = np.maximum(s - c0, 0.0)
         root = np.sqrt(np.maximum(c1 * c1 + 4 * c2 * d, 0.0))
         denominator = c1 + root
         tau = np.where(denominator > 0, 2 * d / np.where(denominator > 0, denominator, 1.0), 0.0)
         ends = np.append(p.starts[1:], self.duration) - p.starts
-        return np.clip(p.starts[i] + np.minimum(tau, ends[i]), 0.0, self.duration)
+        return _clip(p.starts[i] + np.minimum(tau, ends[i]), 0.0, self.duration)
 
     def scaled(self, factor: float) -> Pieces:
         """The same law run ``factor`` times slower, as pieces."""
@@ -146,10 +151,14 @@ class Smoothed(Law):
             offset = float(np.polynomial.polynomial.polyval(ends[i], coeffs[i]))
         self._integral, self._starts, self._total = coeffs, p.starts, offset
 
+    def positions(self, t: np.ndarray) -> np.ndarray:
+        t = _clip(t, 0.0, self.duration)
+        return _clip((self._area(t) - self._area(t - self.width)) / self.width, 0.0, self.length)
+
     def _area(self, t: np.ndarray) -> np.ndarray:
         T = self.law.duration
-        tau = np.clip(t, 0.0, T)
-        i = np.clip(np.searchsorted(self._starts, tau, side="right") - 1, 0, len(self._starts) - 1)
+        tau = _clip(t, 0.0, T)
+        i = _clip(np.searchsorted(self._starts, tau, side="right") - 1, 0, len(self._starts) - 1)
         c, u = self._integral[i], tau - self._starts[i]
         out = np.zeros_like(t)
         for k in range(c.shape[1] - 1, -1, -1):
@@ -157,7 +166,7 @@ class Smoothed(Law):
         return out + np.maximum(t - T, 0.0) * self.length
 
     def evaluate(self, t):
-        t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
+        t = _clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
         w = self.width
         a, b = self.law.evaluate(t), self.law.evaluate(t - w)
         inside_a, inside_b = (t >= 0) & (t <= self.law.duration), (t - w >= 0) & (t - w <= self.law.duration)
@@ -165,7 +174,7 @@ class Smoothed(Law):
         sa = np.where(t > self.law.duration, self.length, a[0]) - np.where(t - w < 0, 0.0, b[0])
         s = (self._area(t) - self._area(t - w)) / w
         # the acceleration: (s(t) - s(t - w)) / w differentiated twice
-        return np.clip(s, 0.0, self.length), sa / w, sd
+        return _clip(s, 0.0, self.length), sa / w, sd
 
 
 class Sequence(Law):
@@ -180,7 +189,7 @@ class Sequence(Law):
     def times_at(self, s):
         s = np.atleast_1d(np.asarray(s, dtype=float))
         ends = self.offsets + [law.length for law in self.laws]
-        i = np.clip(np.searchsorted(ends, s, side="left"), 0, len(self.laws) - 1)
+        i = _clip(np.searchsorted(ends, s, side="left"), 0, len(self.laws) - 1)
         starts = self.ends - [law.duration for law in self.laws]
         out = np.empty_like(s)
         for k in np.unique(i):
@@ -189,8 +198,8 @@ class Sequence(Law):
         return out
 
     def evaluate(self, t):
-        t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
-        i = np.clip(np.searchsorted(self.ends, t, side="left"), 0, len(self.laws) - 1)
+        t = _clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
+        i = _clip(np.searchsorted(self.ends, t, side="left"), 0, len(self.laws) - 1)
         s, sd, sdd = np.empty_like(t), np.empty_like(t), np.empty_like(t)
         starts = self.ends - [law.duration for law in self.laws]
         for k in np.unique(i):
@@ -344,8 +353,8 @@ class Warped(Law):
         self.duration, self.length = float(self._t[-1]), law.length
 
     def evaluate(self, t):
-        t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
-        i = np.clip(np.searchsorted(self._t, t, side="right") - 1, 0, len(self._t) - 2)
+        t = _clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
+        i = _clip(np.searchsorted(self._t, t, side="right") - 1, 0, len(self._t) - 2)
         ra, dtau = self._r[i], self._tau[i + 1] - self._tau[i]
         g = np.where(dtau > 0, (self._r[i + 1] - ra) / np.where(dtau > 0, dtau, 1.0), 0.0)
         e = t - self._t[i]

@@ -30,6 +30,7 @@ import pinocchio as pin
 
 from ...errors import CartesianUnreachable, PlanningError, Span
 from ..blends import corner_blend
+from ..plan import clip as _clip
 
 ROTATION_LENGTH = 0.25  # [m/rad]: a radian of turning counts as this much path length
 STILL = 1e-12  # [m] and [rad]: two poses closer than this are one
@@ -250,14 +251,14 @@ class ToolPath:
     kinds: tuple[str, ...] = ()
 
     def state(self, s) -> PathState:
-        s = np.clip(np.atleast_1d(np.asarray(s, dtype=float)), 0.0, self.length)
-        index = np.clip(np.searchsorted(self.starts, s, side="right") - 1, 0, len(self.pieces) - 1)
+        s = _clip(np.atleast_1d(np.asarray(s, dtype=float)), 0.0, self.length)
+        index = _clip(np.searchsorted(self.starts, s, side="right") - 1, 0, len(self.pieces) - 1)
         n = len(s)
         out = [np.empty((n, 3, 3))] + [np.empty((n, 3)) for _ in range(5)]
         for i in np.unique(index):
             mask = index == i
             piece = self.pieces[i]
-            st = piece.state(np.clip(s[mask] - self.starts[i], 0.0, piece.length))
+            st = piece.state(_clip(s[mask] - self.starts[i], 0.0, piece.length))
             for arr, val in zip(out, (st.rot, st.pos, st.dpos, st.domega, st.ddpos, st.ddomega)):
                 arr[mask] = val
         return PathState(*out)
@@ -267,9 +268,9 @@ class ToolPath:
 
     def where(self, s: float) -> tuple[int, float]:
         """(path segment index, fraction of the way along it, by path length) at s."""
-        k = int(np.clip(np.searchsorted(self.points, s, side="left") - 1, 0, len(self.points) - 2))
+        k = int(_clip(np.searchsorted(self.points, s, side="left") - 1, 0, len(self.points) - 2))
         a, b = self.points[k], self.points[k + 1]
-        return k, (0.0 if b <= a else float(np.clip((s - a) / (b - a), 0.0, 1.0)))
+        return k, (0.0 if b <= a else float(_clip((s - a) / (b - a), 0.0, 1.0)))
 
 
 def _segment_line(a: Pose, b: Pose, other_way: bool):

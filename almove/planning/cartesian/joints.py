@@ -15,6 +15,7 @@ import pinocchio as pin
 
 from ...errors import BranchSwitch, CartesianUnreachable, IKError, Span
 from .geometry import PathState, Pose, ToolPath
+from ..plan import clip as _clip
 
 SPACING = 0.004  # [m of path] between grid points along a piece
 PIECE_POINTS = 16  # at least this many grid intervals per line or arc
@@ -101,7 +102,7 @@ class JointPath:
         if self._known is None:
             return self.ik.follow(state.rot, state.pos, start)
         gs, gq, gdq = self._known
-        k = np.clip(np.searchsorted(gs, s, side="right") - 1, 0, len(gs) - 2)
+        k = _clip(np.searchsorted(gs, s, side="right") - 1, 0, len(gs) - 2)
         h = gs[k + 1] - gs[k]
         u = ((s - gs[k]) / h)[:, None]
         h = h[:, None]
@@ -114,9 +115,10 @@ class JointPath:
         """(q', q'') at s, given q there (and the local state and Jacobians, if known)."""
         state = self.local(s) if state is None else state
         rows = self.rows
-        jac = self.kin.jacobians(q)[:, rows] if jac is None else jac
+        frames = self.kin.joint_frames(q)
+        jac = self.kin.jacobians(q, frames)[:, rows] if jac is None else jac
         dq = joint_rates(jac, state.twist[:, rows])
-        ddq = joint_rates(jac, state.twist_rate[:, rows] - self.kin.drifts(q, dq)[:, rows])
+        ddq = joint_rates(jac, state.twist_rate[:, rows] - self.kin.drifts(q, dq, frames)[:, rows])
         return dq, ddq
 
     def on_grid(self, start_q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:

@@ -28,6 +28,7 @@ from .. import timelaw
 from .geometry import STILL, Pose, ToolPath, build_path, has_half_turn, pose_step
 from .joints import JointPath, rmrc
 from .notes import limit_error, motion_notes
+from ..plan import clip as _clip
 
 #: The law is planned against these fractions of the velocity and acceleration limits, so that
 #: between grid points (where it is not checked) it stays within the limits themselves.
@@ -398,7 +399,7 @@ def _pinned(req: CartesianRequest, path: ToolPath, g: _Grid, free, fastest):
     if not fits:
         wanted[~pinned] = np.nan  # free: as fast as the limits and the pinned segments allow
     wanted[pinned] = pins[pinned]
-    segment = np.clip(np.searchsorted(path.points, g.s, side="right") - 1, 0, len(base) - 1)
+    segment = _clip(np.searchsorted(path.points, g.s, side="right") - 1, 0, len(base) - 1)
     given = ~np.isnan(wanted)
     lam = np.ones(len(base))
     lam[given] = np.minimum(base[given] / np.maximum(wanted[given], 1e-300), 1.0)
