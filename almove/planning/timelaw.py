@@ -53,6 +53,11 @@ class Law:
         """s alone at times t."""
         return self.evaluate(t)[0]
 
+    def rates(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(s, sdot) at times t."""
+        s, sd, _ = self.evaluate(t)
+        return s, sd
+
     def _search(self, s: np.ndarray) -> np.ndarray:
         cells = 1024
         table = getattr(self, "_table", None)
@@ -61,8 +66,8 @@ class Law:
             table = self._table = (np.maximum.accumulate(self.positions(grid)), grid)
         t = np.interp(s, *table)
         reach = self.duration / cells  # the interpolation is off by less than a cell
-        for _ in range(3):
-            value, rate, _ = self.evaluate(t)
+        for _ in range(2):
+            value, rate = self.rates(t)
             moving = rate > 1e-9 * max(self.length, 1e-300) / self.duration
             step = np.where(moving, (s - value) / np.where(moving, rate, 1.0), 0.0)
             t = _clip(t + _clip(step, -reach, reach), 0.0, self.duration)
@@ -94,6 +99,18 @@ class Pieces(Law):
                 value += rows[:, k]
             out.append(value)
         return out[0], out[1], out[2]
+
+    def positions(self, t: np.ndarray) -> np.ndarray:
+        tau = _clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
+        starts = self.pieces.starts
+        i = np.searchsorted(starts, tau, side="right") - 1
+        np.clip(i, 0, len(starts) - 1, out=i)
+        u, rows = tau - starts[i], self._c[i]
+        value = rows[:, -1].copy()
+        for k in range(self._c.shape[1] - 2, -1, -1):
+            value *= u
+            value += rows[:, k]
+        return value
 
     def _search(self, s: np.ndarray) -> np.ndarray:
         p = self.pieces
@@ -127,6 +144,9 @@ class Scaled(Law):
     def times_at(self, s):
         return self.law.times_at(s) * self.factor
 
+    def positions(self, t):
+        return self.law.positions(np.atleast_1d(np.asarray(t, dtype=float)) / self.factor)
+
     def evaluate(self, t):
         k = self.factor
         s, sd, sdd = self.law.evaluate(np.atleast_1d(np.asarray(t, dtype=float)) / k)
@@ -154,6 +174,14 @@ class Smoothed(Law):
     def positions(self, t: np.ndarray) -> np.ndarray:
         t = _clip(t, 0.0, self.duration)
         return _clip((self._area(t) - self._area(t - self.width)) / self.width, 0.0, self.length)
+
+    def rates(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        t = _clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
+        w = self.width
+        ahead, behind = self.law.positions(t), self.law.positions(t - w)
+        ahead = np.where(t > self.law.duration, self.length, ahead)
+        behind = np.where(t - w < 0, 0.0, behind)
+        return _clip((self._area(t) - self._area(t - w)) / w, 0.0, self.length), (ahead - behind) / w
 
     def _area(self, t: np.ndarray) -> np.ndarray:
         T = self.law.duration

@@ -50,7 +50,7 @@ class JointPath:
         #: followed along the grid, and other points of it are taken from the grid.
         self.redundant = len(range(6)[rows]) < dof
         self._known: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
-        #: (s, q', the Jacobian's smallest singular value) on the grid
+        #: (s, q', the Jacobians) on the grid
         self.grid_derivatives: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
     def local(self, s: np.ndarray) -> PathState:
@@ -117,8 +117,9 @@ class JointPath:
         rows = self.rows
         frames = self.kin.joint_frames(q)
         jac = self.kin.jacobians(q, frames)[:, rows] if jac is None else jac
-        dq = joint_rates(jac, state.twist[:, rows])
-        ddq = joint_rates(jac, state.twist_rate[:, rows] - self.kin.drifts(q, dq, frames)[:, rows])
+        solve = rate_solver(jac)
+        dq = solve(state.twist[:, rows])
+        ddq = solve(state.twist_rate[:, rows] - self.kin.drifts(q, dq, frames)[:, rows])
         return dq, ddq
 
     def on_grid(self, start_q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -138,7 +139,7 @@ class JointPath:
         dq, ddq = self.derivatives(s, q, jac=jac)
         if self.redundant:
             self._known = (s, q, dq)
-        self.grid_derivatives = (s, dq, np.linalg.svd(jac, compute_uv=False)[:, -1])
+        self.grid_derivatives = (s, dq, jac)
         return s, q, dq, ddq
 
     def at(self, s: np.ndarray, start_q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -179,6 +180,26 @@ def find_branch_switch(joints: JointPath, s: np.ndarray, q: np.ndarray, threshol
         if np.max(np.abs(q_b - q_a)) > 0.1:
             return int(i)
     return None
+
+
+def rate_solver(jacobians: np.ndarray):
+    """A function solving J qd = v at every row for any v (N x rows): J inverted once where it
+    is square and regular, J^T (J J^T)^-1 (the least-norm solution) where it has more columns
+    than rows and full rank, least squares row by row otherwise (a point at a singularity)."""
+    n, rows, dof = jacobians.shape
+    try:
+        if rows == dof:
+            inverse = np.linalg.inv(jacobians)
+        elif rows < dof:
+            inverse = np.matmul(jacobians.transpose(0, 2, 1),
+                                np.linalg.inv(np.matmul(jacobians, jacobians.transpose(0, 2, 1))))
+        else:
+            raise np.linalg.LinAlgError
+        if np.all(np.isfinite(inverse)):
+            return lambda v: np.einsum("nij,nj->ni", inverse, v)
+    except np.linalg.LinAlgError:
+        pass
+    return lambda v: joint_rates(jacobians, v)
 
 
 def joint_rates(jacobians: np.ndarray, twists: np.ndarray) -> np.ndarray:

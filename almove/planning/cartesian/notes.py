@@ -17,9 +17,10 @@ def motion_notes(req, path, duration: float, asked: float, law=None, grid=None) 
     each blended via point the path passes."""
     notes = []
     if law is not None and grid is not None:
-        s, dq, smallest = grid
+        s, dq, jac = grid
         peaked = [j for j in range(dq.shape[1]) if rate_peaks(s, dq[:, j])]
-        i = int(np.argmin(smallest))
+        smallest = _smallest_singular_values(jac) if peaked else None
+        i = int(np.argmin(smallest)) if peaked else 0
         if peaked and near_singularity(smallest):
             j = max(peaked, key=lambda j: float(np.abs(dq[i, j]) / req.limits.vmax[j]))
             where = float(s[i])
@@ -34,6 +35,10 @@ def motion_notes(req, path, duration: float, asked: float, law=None, grid=None) 
         names = req.point_names[1:-1] if req.point_names else tuple(f"via point {i + 1}" for i in range(len(path.misses)))
         notes.append("passes " + ", ".join(f"{names[i]} within {m * 1000:.3g} mm" for i, m in misses))
     return notes
+
+
+def _smallest_singular_values(jacobians: np.ndarray) -> np.ndarray:
+    return np.linalg.svd(jacobians, compute_uv=False)[:, -1]
 
 
 def near_singularity(smallest: np.ndarray, ratio: float = 0.3) -> bool:
@@ -60,7 +65,8 @@ def limit_error(req, v: Violation | None, shortest: float, grid=None, pinned: bo
                           hint=f"allow more time: `with duration >= {fits:.3f}*seconds`")
     unit = req.limits.units[v.joint] + ("/s" if v.quantity == "velocity" else "/s^2")
     article = "an" if v.quantity[0] in "aeiou" else "a"
-    singular = grid is not None and near_singularity(grid[2]) and rate_peaks(grid[0], grid[1][:, v.joint])
+    singular = grid is not None and rate_peaks(grid[0], grid[1][:, v.joint]) and \
+        near_singularity(_smallest_singular_values(grid[2]))
     near = " (the path passes near a singularity of the arm)" if singular else ""
     if pinned:
         what = "with the `where duration`s given"

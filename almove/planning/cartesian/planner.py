@@ -118,7 +118,7 @@ class _Grid:
     dq: np.ndarray
     ddq: np.ndarray
     path: ToolPath
-    info: tuple | None = None  # (s, q', the Jacobian's smallest singular value) on the first grid
+    info: tuple | None = None  # (s, q', the Jacobians) on the first grid
 
     @property
     def tool_rate(self) -> np.ndarray:
@@ -168,7 +168,8 @@ def _plan(req: CartesianRequest, ik, kin, base, rows: slice):
             break
         g = g.with_points(*between)
     fixed = _fixed(spec, free.duration)
-    law = _fitted(req, law, g, fixed=fixed)
+    if not (law is free or (isinstance(law, timelaw.Scaled) and law.law is free and law.factor >= 1)):
+        law = _fitted(req, law, g, fixed=fixed)  # (the free law, run as it is or slower, fits already)
     if req.rmrc:
         law = _rmrc_fitted(req, joints, law, rows, kin, fixed)
     for _ in range(12):
@@ -267,6 +268,7 @@ def _laws(req: CartesianRequest, path: ToolPath, g: _Grid, scale: np.ndarray | N
 
 
 SMOOTH_ROUNDS = 6
+SMOOTH_SLACK = 1.01  # a smoothed law that needs no more than this is stretched, not planned again
 
 
 def _smooth(law: timelaw.Pieces, s, dq, ddq, vmax, amax, bound):
@@ -278,15 +280,15 @@ def _smooth(law: timelaw.Pieces, s, dq, ddq, vmax, amax, bound):
     width = SMOOTHING * law.duration
     vmax, amax = np.broadcast_to(vmax, dq.shape), np.broadcast_to(amax, dq.shape)
     smooth = timelaw.Smoothed(law, width)
+    need = _point_needs(smooth, s, dq, ddq, vmax, amax, bound)
     for _ in range(SMOOTH_ROUNDS):
-        need = _point_needs(smooth, s, dq, ddq, vmax, amax, bound)
-        if need.max() <= 1.0:
+        if need.max() <= SMOOTH_SLACK:
             break
         scale = scale / np.maximum(need, 1.0) ** 1.5
         fast, _ = timelaw.fastest(s, dq, ddq, vmax * scale[:, None], amax * (scale * scale)[:, None], bound)
         smooth = timelaw.Smoothed(fast, width)
-    need = _need(smooth, s, dq, ddq, vmax, amax, 0.0, bound)[0]
-    return timelaw.Scaled(smooth, max(need, 1.0))
+        need = _point_needs(smooth, s, dq, ddq, vmax, amax, bound)
+    return timelaw.Scaled(smooth, max(float(need.max()), 1.0) * (1 + 1e-12))
 
 
 def _point_needs(law, s, dq, ddq, vmax, amax, x_bound=None) -> np.ndarray:
