@@ -183,14 +183,14 @@ def find_branch_switch(joints: JointPath, s: np.ndarray, q: np.ndarray, threshol
 
 
 def rate_solver(jacobians: np.ndarray):
-    """A function solving J qd = v at every row for any v (N x rows): J inverted once where it
-    is square and regular, J^T (J J^T)^-1 (the least-norm solution) where it has more columns
-    than rows and full rank, least squares row by row otherwise (a point at a singularity)."""
+    """A function solving J qd = v at every row for any v (N x rows): by batched solves where J
+    is square, by J^T (J J^T)^-1 (the least-norm solution, formed once) where it has more
+    columns than rows and full rank, by least squares row by row otherwise."""
     n, rows, dof = jacobians.shape
+    if rows == dof:  # (two batched solves cost less than one batched inversion)
+        return lambda v: joint_rates(jacobians, v)
     try:
-        if rows == dof:
-            inverse = np.linalg.inv(jacobians)
-        elif rows < dof:
+        if rows < dof:
             inverse = np.matmul(jacobians.transpose(0, 2, 1),
                                 np.linalg.inv(np.matmul(jacobians, jacobians.transpose(0, 2, 1))))
         else:
