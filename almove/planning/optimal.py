@@ -20,7 +20,7 @@ from ..errors import LimitError, PlanningError, Span
 from . import timelaw
 from .blends import corner_blend
 from .limits import LIMIT_RTOL, worst
-from .plan import Motion, Profile, Space, _Ends, samples, _sorted_evaluation
+from .plan import EndStates, Motion, Profile, Space, sorted_evaluation
 from .request import JointMotionRequest, Relation
 
 BLEND_FRACTION = 0.2
@@ -85,7 +85,7 @@ def joint_lines(points: np.ndarray) -> JointLines:
 
 
 @dataclass(frozen=True, eq=False)
-class LawSegment(_Ends):
+class LawSegment(EndStates):
     """A stretch of a time-optimal joint motion: q(s(t)) on the joint path, exact at any t."""
 
     arm: str
@@ -108,7 +108,7 @@ class LawSegment(_Ends):
         qdd[:] = dp * sdd[:, None] + ddp * (sd * sd)[:, None]
 
     def at(self, t):
-        return _sorted_evaluation(self.fill, np.atleast_1d(np.asarray(t, dtype=float)), len(self.path.anchors[0]))
+        return sorted_evaluation(self.fill, np.atleast_1d(np.asarray(t, dtype=float)), len(self.path.anchors[0]))
 
 
 def _grid(path: JointLines) -> np.ndarray:

@@ -238,7 +238,7 @@ def samples(n: int, dof: int, zeros: bool = False) -> np.ndarray:
     return (np.zeros if zeros else np.empty)((dof, n)).T
 
 
-def _sorted_evaluation(fill, t: np.ndarray, dof: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def sorted_evaluation(fill, t: np.ndarray, dof: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(q, qd, qdd) at times t in any order, from ``fill`` that needs them sorted."""
     q, qd, qdd = (samples(len(t), dof) for _ in range(3))
     if len(t) > 1 and np.any(np.diff(t) < 0):
@@ -251,7 +251,7 @@ def _sorted_evaluation(fill, t: np.ndarray, dof: int) -> tuple[np.ndarray, np.nd
     return q, qd, qdd
 
 
-class _Ends:
+class EndStates:
     """The end states of a segment: q (order 0) or qd (order 1) at its start or end, from its
     own ``at`` unless it knows them more directly."""
 
@@ -283,7 +283,7 @@ class _Ends:
 
 
 @dataclass(frozen=True, eq=False)
-class Segment(_Ends):
+class Segment(EndStates):
     """A stretch of one arm's motion from path point to path point.
 
     ``q0``/``q1`` and ``qd0``/``qd1`` are the state at the segment's ends (for ``lspb`` the
@@ -320,7 +320,7 @@ class Segment(_Ends):
 
     def at(self, t) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(q, qd, qdd), each (len(t), dof), at program times t (clipped to the segment)."""
-        return _sorted_evaluation(self.fill, np.atleast_1d(np.asarray(t, dtype=float)), len(self.joints))
+        return sorted_evaluation(self.fill, np.atleast_1d(np.asarray(t, dtype=float)), len(self.joints))
 
     def __repr__(self) -> str:
         return (f"Segment({self.arm}, {self.space.value}, {self.profile.value}, t0={self.t0:.6g} s, "
@@ -329,7 +329,7 @@ class Segment(_Ends):
 
 
 @dataclass(frozen=True, eq=False)
-class SampledSegment(_Ends):
+class SampledSegment(EndStates):
     """A stretch of a Cartesian motion: joint values solved at the samples of the path-update
     rate. Between samples q and qd are interpolated by cubic Hermite polynomials (exact at the
     samples), qdd linearly."""
@@ -410,7 +410,7 @@ class Motion:
 
     def at(self, t) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(q, qd, qdd) at program times t within the motion."""
-        return _sorted_evaluation(self.fill, np.atleast_1d(np.asarray(t, dtype=float)), self.dof)
+        return sorted_evaluation(self.fill, np.atleast_1d(np.asarray(t, dtype=float)), self.dof)
 
 
 @dataclass(frozen=True)

@@ -166,13 +166,6 @@ def displacements(draw, least=0.02, most=0.15):
 
 
 @st.composite
-def poses(draw, spread=1.0):
-    rot = rot_of(draw(directions()), draw(st.floats(0.0, math.pi)))
-    pos = np.array(draw(st.tuples(*[st.floats(-spread, spread)] * 3)))
-    return Pose(rot, pos)
-
-
-@st.composite
 def turns(draw, largest=30.0):
     """A rotation [3 x 3] about a random axis by up to ``largest`` degrees."""
     return rot_of(draw(directions()), math.radians(draw(st.floats(0.0, largest))))

@@ -154,7 +154,6 @@ def test_free_time_near_topp_ra_and_time_optimal_within_three_percent(robot):
             tr = result.trajectories["barm"]
             m = result.plan.motions[-1]
             inside = (tr.t >= m.t0) & (tr.t <= m.t1)
-            arm = session.arms["barm"] if hasattr(session, "arms") else None
             from almove.execution.validate import models_of
             model = models_of(session)["barm"]
             sub = type("T", (), {"t": tr.t[inside], "q": tr.q[inside]})

@@ -21,14 +21,13 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ...errors import AlmoveError, BranchSwitch, LimitError, PlanningError, Span
-from ..limits import LIMIT_RTOL, Violation, sampled_needs, worst
-from ..plan import Motion, Profile, SampledSegment, Space, sample_times
-from ..request import Limits, Relation
 from .. import timelaw
+from ..limits import LIMIT_RTOL, Violation, sampled_needs, worst
+from ..plan import Motion, Profile, SampledSegment, Space, clip, sample_times
+from ..request import Limits, Relation
 from .geometry import STILL, Pose, ToolPath, build_path, has_half_turn, pose_step
 from .joints import JointPath, rmrc
 from .notes import limit_error, motion_notes
-from ..plan import clip as _clip
 
 #: The law is planned against these fractions of the velocity and acceleration limits, so that
 #: between grid points (where it is not checked) it stays within the limits themselves.
@@ -331,7 +330,6 @@ def _fixed(spec, free_duration: float) -> bool:
 def _timed(req: CartesianRequest, free, fastest, shortest: float, g: _Grid):
     """The law the duration clause asks for, and the duration asked (for the stretch)."""
     spec = req.duration
-    pinned = sum(p for p in (req.pinned or ()) if p is not None)
     if spec is None or spec.relation is None:
         return free, free.duration
     total = spec.value
@@ -344,8 +342,6 @@ def _timed(req: CartesianRequest, free, fastest, shortest: float, g: _Grid):
         return (free if free.duration >= total else timelaw.Scaled(free, total / free.duration)), total
     if spec.relation is Relation.LE and free.duration <= total:
         return free, total
-    if pinned and any(p is not None for p in req.pinned):
-        return _with_total(free, fastest, total), total
     if total >= free.duration * (1 - 1e-12):
         return timelaw.Scaled(free, total / free.duration), total
     if total >= shortest * (1 - 1e-12) and req.profile not in (Profile.CUBIC, Profile.QUINTIC):
@@ -401,7 +397,7 @@ def _pinned(req: CartesianRequest, path: ToolPath, g: _Grid, free, fastest):
     if not fits:
         wanted[~pinned] = np.nan  # free: as fast as the limits and the pinned segments allow
     wanted[pinned] = pins[pinned]
-    segment = _clip(np.searchsorted(path.points, g.s, side="right") - 1, 0, len(base) - 1)
+    segment = clip(np.searchsorted(path.points, g.s, side="right") - 1, 0, len(base) - 1)
     given = ~np.isnan(wanted)
     lam = np.ones(len(base))
     lam[given] = np.minimum(base[given] / np.maximum(wanted[given], 1e-300), 1.0)
