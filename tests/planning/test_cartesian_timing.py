@@ -160,3 +160,66 @@ def test_free_time_near_topp_ra_and_time_optimal_within_three_percent(robot):
             out.append(m.duration / _topp_ra_time(sub, model.vmax, model.amax))
     assert max(ratios) <= 1.6 and float(np.median(ratios)) <= 1.3
     assert min(optimal) >= 0.99 and max(optimal) <= 1.03
+
+
+# --- properties over random via paths ------------------------------------------------------------
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+PROPERTY = settings(max_examples=6, deadline=None, derandomize=True, database=None,
+                    suppress_health_check=[HealthCheck.too_slow])
+
+
+@st.composite
+def via_path(draw):
+    """A Cartesian move of the PUMA 560 through 1 to 3 via points, 2 to 15 cm from the tool."""
+    count = draw(st.integers(2, 4))
+    points = []
+    for _ in range(count):
+        direction = np.array(draw(st.tuples(*[st.floats(-1, 1)] * 3)))
+        if np.linalg.norm(direction) < 0.1:
+            direction = np.array([0.0, 1.0, 0.0])
+        points.append(direction / np.linalg.norm(direction) * draw(st.floats(0.02, 0.15)))
+    names = [f"p{i}" for i in range(count)]
+    src = START + f"frame {', '.join(names)};\n" + "".join(
+        f"{n} <- barm + vector({x:.5f}, {y:.5f}, {z:.5f})*m;\n" for n, (x, y, z) in zip(names, points))
+    return src + f"move barm to {names[-1]} via {', '.join(names[:-1])} linearly{{}};"
+
+
+def _last(src: str, rate: float = 100.0):
+    return almove.Session().run(src, rate=rate).plan.motions[-1]
+
+
+@PROPERTY
+@given(via_path(), st.floats(0.0, 3.0))
+def test_every_duration_at_or_above_the_free_time_takes_exactly_that(src, extra):
+    free = _last(src.format("")).duration
+    asked = round(free * (1 + extra), 6) + 1e-6
+    assert _last(src.format(f" with duration = {asked}*seconds")).duration == pytest.approx(asked, abs=1e-9)
+
+
+@PROPERTY
+@given(via_path())
+def test_one_program_one_verdict_at_every_rate(src):
+    durations = {rate: _last(src.format(""), rate).duration for rate in (10.0, 100.0, 1000.0)}
+    assert durations[10.0] == durations[100.0] == durations[1000.0]
+
+
+@PROPERTY
+@given(st.floats(0.02, 0.1), st.floats(0.05, 0.2), st.floats(-90, 90))
+def test_departure_and_approach_legs_are_straight(lift, travel, turn):
+    src = (START + "frame f, g;\nf <- barm;\n"
+           f"g <- frame(rot(zhat, {turn:.4f}*deg) * orient(f), pos(f) + vector(0, {travel:.5f}, 0)*m);\n"
+           f"move barm to g linearly with departure = {lift:.5f}*m*zhat with approach = {lift:.5f}*m*zhat;")
+    session = almove.Session()
+    result = session.run(src, rate=500.0)
+    motion = result.plan.motions[-1]
+    tr = result.trajectories["barm"]
+    for segment, (a, b) in ((motion.segments[0], (0, 1)), (motion.segments[-1], (-2, -1))):
+        inside = (tr.t >= segment.t0 - 1e-9) & (tr.t <= segment.t1 + 1e-9)
+        points = tr.tool[inside]
+        start, end = points[0], points[-1]
+        direction = np.array([0.0, 0.0, 1.0])
+        off = (points - start) - np.outer((points - start) @ direction, direction)
+        assert np.abs(off).max() < 1e-9  # on the vertical line through the leg's end
