@@ -155,4 +155,10 @@ def test_csv_command_equals_the_sessions_trajectories(tmp_path):
     recording = almove.Session().run(PROGRAM, rate=1000.0).trajectories
     assert len(recording.t) > csv_output.BLOCK
     assert header == csv_output.header(recording)
-    np.testing.assert_array_equal(data, whole(recording))
+    # Another process computes the same trajectory; its last bits may differ where numpy's
+    # vectorised kernels round differently (memory alignment), so the two runs agree to 1e-12.
+    np.testing.assert_allclose(data, whole(recording), rtol=1e-12, atol=1e-15)
+    # and the file holds its own run exactly: every number round-trips
+    buffer = io.StringIO()
+    csv_output.write_csv(buffer, recording)
+    np.testing.assert_array_equal(parse(buffer.getvalue())[1], whole(recording))
