@@ -181,8 +181,8 @@ def _plan(req: CartesianRequest, ik, kin, base, rows: slice):
             break
         # Between the grid's points the law may exceed a limit by a little (well under a
         # percent): the samples show it. A free duration is stretched for them; a fixed one
-        # is left to the execution's check, which names the sample.
-        if fixed:
+        # (or pinned times) are left to the execution's check, which names the sample.
+        if fixed or (req.pinned and any(p is not None for p in req.pinned)):
             break
         law = timelaw.Scaled(law, factor * (1 + 1e-3))
     return motion, times
