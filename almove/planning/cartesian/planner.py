@@ -173,10 +173,9 @@ def _plan(req: CartesianRequest, ik, kin, base, rows: slice):
         law = _rmrc_fitted(req, joints, law, rows, kin, fixed)
     for _ in range(12):
         motion, times = _sampled(req, path, joints, law, asked, rows, kin)
-        qd = np.concatenate([seg.qd for seg in motion.segments])
-        qdd = np.concatenate([seg.qdd for seg in motion.segments])
-        when = np.concatenate([seg.times for seg in motion.segments])
-        factor, violation = worst(sampled_needs(qd, qdd, when, req.limits.vmax, req.limits.amax))
+        factor = max(max(float(np.max(np.abs(seg.qd) / req.limits.vmax, initial=0.0)),
+                         math.sqrt(float(np.max(np.abs(seg.qdd) / req.limits.amax, initial=0.0))))
+                     for seg in motion.segments)
         if factor <= 1.0 + LIMIT_RTOL or req.rmrc:
             break
         # Between the grid's points the law may exceed a limit by a little (well under a
