@@ -11,7 +11,7 @@ b <- a + 20*cm*yhat;
 c <- b + 20*cm*zhat;
 nearest <- 1*m;
 move barm to c via b linearly on |pos(barm) - pos(b)| < nearest do nearest <- |pos(barm) - pos(b)|;
-print("default blend (4 cm): nearest", nearest);
+print("default blend (3 cm): nearest", nearest);
 move barm to a;
 nearest <- 1*m;
 move barm to c via b linearly with blend = 1*cm on |pos(barm) - pos(b)| < nearest do nearest <- |pos(barm) - pos(b)|;

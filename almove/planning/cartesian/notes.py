@@ -55,7 +55,8 @@ def rate_peaks(s: np.ndarray, rates: np.ndarray, ratio: float = 4.0) -> bool:
     return mean > 0 and float(np.max(np.abs(rates))) > ratio * mean
 
 
-def limit_error(req, v: Violation | None, shortest: float, grid=None, pinned: bool = False) -> LimitError:
+def limit_error(req, v: Violation | None, shortest: float, grid=None, pinned: bool = False,
+                margin: tuple[float, float] | None = None) -> LimitError:
     """The LimitError of a duration too short for the path: the joint, its time, value and limit,
     and the shortest duration that fits, rounded up to the millisecond (which runs)."""
     spec = req.duration
@@ -77,9 +78,16 @@ def limit_error(req, v: Violation | None, shortest: float, grid=None, pinned: bo
         what = f"with duration {relation} {spec.value:.6g} s"
         hint = f"allow more time: `with duration >= {fits:.3f}*seconds`"
         span = spec.span or req.span
+    if margin is not None:  # within the limit, but nearer it than the planner keeps to
+        share = margin[0] if v.quantity == "velocity" else margin[1]
+        limit = v.bound / share
+        above = (f"within {(1 - share) * 100:.3g}% of its limit of {limit:.6g} {unit} (the planner keeps "
+                 "that much below each limit, for the path between the points it checks)")
+    else:
+        above = f"above its limit of {v.bound:.6g} {unit}"
     error = LimitError(
         f"{what}, joint {v.joint + 1} of {req.arm} would reach {article} {v.quantity} of {abs(v.value):.6g} "
-        f"{unit} at t = {v.time:.6g} s, above its limit of {v.bound:.6g} {unit}{near}", span, hint=hint,
+        f"{unit} at t = {v.time:.6g} s, {above}{near}", span, hint=hint,
         joint=v.joint, time=v.time, value=float(v.value), bound=v.bound, quantity=v.quantity)
     if not pinned:
         error.suggestion = fits

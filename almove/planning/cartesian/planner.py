@@ -192,12 +192,18 @@ NEAR_LIMIT = 0.97  # a law that needs no more than this of any limit at the grid
 
 
 def _overshoots(req: CartesianRequest, joints: JointPath, g: _Grid, laws):
-    """The midpoints of the grid's intervals at which one of the laws breaks a limit (the law
-    is planned on the grid's points, and between them it may cross a bound), with their q, q',
-    q'': to be added to the grid; None where every midpoint keeps the limits."""
+    """The points between the grid's at which one of the laws breaks a limit (the law is planned
+    on the grid's points, and between them it may cross a bound), with their q, q', q'': to be
+    added to the grid; None where all keep the limits. The points tried are the midpoints of the
+    grid's intervals and where the law is at DENSE_TIMES times evenly over its duration (where
+    the law is slow, one interval lasts long, and a smooth law's acceleration changes in it)."""
     mids = 0.5 * (g.s[:-1] + g.s[1:])
-    inside = mids > g.s[:-1]
-    mids = mids[inside]
+    for law in laws:
+        mids = np.concatenate([mids, law.positions(np.linspace(0.0, law.duration, DENSE_TIMES + 1))])
+    mids = np.unique(mids)
+    nearest = np.minimum(np.abs(mids - g.s[np.clip(np.searchsorted(g.s, mids) - 1, 0, len(g.s) - 1)]),
+                         np.abs(mids - g.s[np.clip(np.searchsorted(g.s, mids), 0, len(g.s) - 1)]))
+    mids = mids[nearest > 1e-9 * max(g.path.length, 1e-300)]  # not the grid's own points
     if not len(mids):
         return None
     q, dq, ddq = joints.at(mids, req.start_q)
@@ -254,8 +260,8 @@ def _laws(req: CartesianRequest, path: ToolPath, g: _Grid, scale: np.ndarray | N
         fastest.append(law)
         if req.profile in (Profile.CUBIC, Profile.QUINTIC):
             shape = timelaw.rest_to_rest(req.profile.value, float(s[-1]), 1.0)
-            need = _need(shape, s, g.dq[part], g.ddq[part], v_part, a_part, 0.0, bound)[0]
-            free.append(timelaw.Scaled(shape, need))
+            need = _peak_need(shape, s, g.dq[part], g.ddq[part], v_part, a_part, bound)
+            free.append(timelaw.Scaled(shape, need * (1 + 1e-12)))
         elif req.profile is Profile.TIME_OPTIMAL:
             free.append(law)
         else:
@@ -286,7 +292,32 @@ def _smooth(law: timelaw.Pieces, s, dq, ddq, vmax, amax, bound):
         fast, _ = timelaw.fastest(s, dq, ddq, vmax * scale[:, None], amax * (scale * scale)[:, None], bound)
         smooth = timelaw.Smoothed(fast, width)
         need = _point_needs(smooth, s, dq, ddq, vmax, amax, bound)
-    return timelaw.Scaled(smooth, max(float(need.max()), 1.0) * (1 + 1e-12))
+    peak = max(float(need.max()), _peak_need(smooth, s, dq, ddq, vmax, amax, bound, grid=False))
+    return timelaw.Scaled(smooth, max(peak, 1.0) * (1 + 1e-12))
+
+
+DENSE_TIMES = 1024  # times per stretch of path at which a smooth law is checked too
+
+
+def _peak_need(law, s, dq, ddq, vmax, amax, bound=None, grid: bool = True) -> float:
+    """The stretch ``law`` needs (may be below 1), at the grid's points and at DENSE_TIMES
+    times evenly over its duration: where the law is slow, one interval of the grid lasts long
+    and a smooth law's acceleration changes within it. Between grid points q' and q'' are
+    interpolated linearly (their error is what the planning margin is for)."""
+    peak = float(_point_needs(law, s, dq, ddq, vmax, amax, bound).max()) if grid else 0.0
+    t = np.linspace(0.0, law.duration, DENSE_TIMES + 1)
+    at, sd, sdd = law.evaluate(t)
+    dqi = np.stack([np.interp(at, s, dq[:, j]) for j in range(dq.shape[1])], axis=1)
+    ddqi = np.stack([np.interp(at, s, ddq[:, j]) for j in range(dq.shape[1])], axis=1)
+    vmax, amax = np.asarray(vmax), np.asarray(amax)
+    if vmax.ndim == 2:  # limits per grid point
+        vmax = np.stack([np.interp(at, s, vmax[:, j]) for j in range(dq.shape[1])], axis=1)
+        amax = np.stack([np.interp(at, s, amax[:, j]) for j in range(dq.shape[1])], axis=1)
+    qd, qdd = dqi * sd[:, None], dqi * sdd[:, None] + ddqi * (sd * sd)[:, None]
+    need = np.maximum(np.max(np.abs(qd) / vmax, axis=1), np.sqrt(np.max(np.abs(qdd) / amax, axis=1)))
+    if bound is not None:
+        need = np.maximum(need, np.sqrt(sd * sd / np.interp(at, s, bound)))
+    return max(peak, float(need.max()))
 
 
 def _point_needs(law, s, dq, ddq, vmax, amax, x_bound=None) -> np.ndarray:
@@ -349,6 +380,9 @@ def _timed(req: CartesianRequest, free, fastest, shortest: float, g: _Grid):
     law = timelaw.Scaled(free, total / free.duration)
     vmax, amax = req.limits.vmax, req.limits.amax
     _, violation = _need(law, g.s, g.dq, g.ddq, vmax, amax, req.t0)
+    if violation is None:  # within the limits at the grid's points, but not within the margin
+        _, violation = _need(law, g.s, g.dq, g.ddq, *_margined(req.limits), req.t0)
+        raise limit_error(req, violation, shortest, g.info, margin=PLANNING_MARGIN)
     raise limit_error(req, violation, shortest, g.info)
 
 
@@ -367,7 +401,8 @@ def _pinned(req: CartesianRequest, path: ToolPath, g: _Grid, free, fastest):
     by lowering the limits on it (velocity times lambda, acceleration times lambda^2, lambda <= 1)
     until its time is what is wanted, so the one law stays within the limits and continuous;
     a segment that would need lambda > 1 cannot be that fast: a LimitError with the time that
-    fits."""
+    fits. The law is the time-optimal one of those limits (the smooth law's times do not change
+    continuously with them)."""
     pins = np.array([np.nan if p is None else p for p in req.pinned], float)
     pinned = ~np.isnan(pins)
     lengths = np.diff(path.points)
@@ -402,7 +437,8 @@ def _pinned(req: CartesianRequest, path: ToolPath, g: _Grid, free, fastest):
     lam[given] = np.minimum(base[given] / np.maximum(wanted[given], 1e-300), 1.0)
     law = free
     for _ in range(PIN_ROUNDS):
-        law = _laws(req, path, g, lam[segment])[0]
+        # The time-optimal law of the lowered limits: its times change continuously with them.
+        law = _laws(req, path, g, lam[segment])[1]
         times = np.diff(law.times_at(path.points))
         error = np.where(given, times / np.where(given, wanted, 1.0) - 1.0, 0.0)
         if np.all(np.abs(error) <= PIN_TOLERANCE) or np.all((np.abs(error) <= PIN_TOLERANCE) | (lam >= 1.0)):
