@@ -145,14 +145,29 @@ class InverseKinematics:
         whose joint rates are J^+ times the tool's."""
         out = np.empty((len(positions), self.model.dof))
         previous = np.asarray(start, dtype=float)
+        rows = self.model.task_space.rows
+        task = self.model.task_space
+        damping = (self.damping ** 2) * np.eye(len(range(6)[rows]))
         for i in range(len(positions)):
-            q, ok = self._newton(rots[i:i + 1], positions[i:i + 1], previous[None])
-            if not ok[0] or not np.all(self.model.within_limits(q[0])):
-                error = self._failure(rots[i], positions[i], previous, "the target is out of reach from the "
-                                      "configuration before it")
-                error.index = i
-                raise error
-            out[i] = previous = q[0]
+            q = previous.copy()
+            for _ in range(NEWTON_STEPS + 1):  # one configuration at a time: Pinocchio directly
+                r, p = self.kin.tool_pose(q)
+                miss = positions[i] - p
+                turn = np.array(pin.log3(rots[i] @ r.T))
+                position = float(np.linalg.norm(miss[:2] if task is TaskSpace.PLANAR else miss))
+                angle = float(np.linalg.norm(turn)) if task is TaskSpace.POSE else 0.0
+                error = np.concatenate([miss, turn])[rows]
+                if float(np.linalg.norm(error)) < 1e-12:
+                    break
+                jac = self.kin.jacobian(q)[rows]
+                q = q + jac.T @ np.linalg.solve(jac @ jac.T + damping, error)
+            if position > POSITION_TOLERANCE or angle > ORIENTATION_TOLERANCE or \
+                    not np.all(self.model.within_limits(q)):
+                failure = self._failure(rots[i], positions[i], previous, "the target is out of reach from the "
+                                        "configuration before it")
+                failure.index = i
+                raise failure
+            out[i] = previous = q
         return out
 
     def refine(self, rots: np.ndarray, positions: np.ndarray, guess: np.ndarray) -> np.ndarray:

@@ -22,6 +22,7 @@ PIECE_POINTS = 16  # at least this many grid intervals per line or arc
 BLEND_POINTS = 64  # and per blend, whose curvature changes quickly
 MAX_STEP = 0.02  # [rad or m]: grid intervals where a joint moves more are halved
 REFINE_ROUNDS = 3
+LEAST_NORM_STEP = 1e-4  # [rad or m]: a redundant arm's grid step may differ this much from J^+ x' ds
 MAX_GRID = 20000
 
 
@@ -137,6 +138,18 @@ class JointPath:
         self._branches(s, q)
         jac = self.kin.jacobians(q)[:, self.rows]
         dq, ddq = self.derivatives(s, q, jac=jac)
+        for _ in range(REFINE_ROUNDS if self.redundant else 0):
+            # A redundant arm's path is the least-norm one only as finely as the grid follows it:
+            # where its steps are not what q' = J^+ x' makes them, the grid is halved there.
+            expected = 0.5 * (dq[:-1] + dq[1:]) * np.diff(s)[:, None]
+            mismatch = np.max(np.abs(np.diff(q, axis=0) - expected), axis=1)
+            coarse = mismatch > LEAST_NORM_STEP
+            if not coarse.any() or len(s) + coarse.sum() > MAX_GRID:
+                break
+            s = np.sort(np.concatenate([s, 0.5 * (s[:-1] + s[1:])[coarse]]))
+            q = self.solve(s, start_q)
+            jac = self.kin.jacobians(q)[:, self.rows]
+            dq, ddq = self.derivatives(s, q, jac=jac)
         if self.redundant:
             self._known = (s, q, dq)
         self.grid_derivatives = (s, dq, jac)
