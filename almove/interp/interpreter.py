@@ -414,6 +414,9 @@ class Interpreter:
             if opts.duration.relation in (Relation.EQ, Relation.GE):
                 # The planner samples the path: refuse a duration too long for that before it starts.
                 self._count_samples(opts.duration.value, "this motion", s.span, commit=False)
+            # The planner samples the path: a duration too long for the run is refused before.
+            req = replace(req, budget=lambda seconds: self._count_samples(seconds, "this motion", s.span,
+                                                                            commit=False))
             motion, _ = plan_cartesian_motion(req, arm.ik, arm.kin, arm.base, arm.model.task_space.rows)
         else:
             motion = plan_joint_motion(req)

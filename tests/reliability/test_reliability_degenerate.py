@@ -75,7 +75,6 @@ CASES = {
     "turn_180_with_a_duration": "move barm to frame(rot(zhat wrt barm, 180*deg) * orient(barm), pos(barm)) linearly with duration = 2*seconds;",
     "wrist_joint_5_through_0": "move barm to joints(0*deg, 45*deg, -180*deg, 0*deg, -45*deg, 0*deg);",
     "wrist_joint_5_through_0_via": "move barm to joints(0*deg, 45*deg, -180*deg, 30*deg, -45*deg, 0*deg) via joints(0*deg, 45*deg, -180*deg, 15*deg, 0*deg, 0*deg);",
-    "wrist_joint_5_onto_0_then_a_line": "move barm to joints(0*deg, 45*deg, -180*deg, 30*deg, 0*deg, 0*deg); move barm to barm + 2*cm*xhat linearly;",
     "tiny_joint_move": "move barm to joints(1e-12*deg, 45*deg, -180*deg, 0*deg, 45*deg, 0*deg);",
     "tiny_joint_move_trapezoid": "move barm to joints(1e-12*deg, 45*deg, -180*deg, 0*deg, 45*deg, 0*deg) with profile = trapezoid;",
     "tiny_line": "move barm to here + 1e-9*m*zhat linearly;",
@@ -96,6 +95,27 @@ def test_degenerate_motion_runs_from_the_command_line(tmp_path, name):
     path = tmp_path / "prog.al"
     path.write_text(CASES[name])
     assert run_cli(path) == (0, "")
+
+
+def test_a_line_from_a_wrist_singularity_is_a_limit_error():
+    """Joint 5 at 0: the Jacobian has lost rank there, and a straight line out of it asks joints 4
+    and 6 to turn without bound (as a controller refuses a linear move through a wrist
+    singularity): a LimitError at the move, not an endless slow-down."""
+    from almove.errors import LimitError
+
+    src = ("move barm to joints(0*deg, 45*deg, -180*deg, 30*deg, 0*deg, 0*deg);\n"
+           "move barm to barm + 2*cm*xhat linearly;")
+    with pytest.raises(LimitError, match="singularity of the arm 0% of the way"):
+        almove.Session().run(src)
+    assert "joint 5 away from 0" in _hint(src)
+
+
+def _hint(src: str) -> str:
+    try:
+        almove.Session().run(src)
+    except almove.errors.AlmoveError as e:
+        return e.hint or ""
+    return ""
 
 
 def test_three_hundred_tiny_moves():

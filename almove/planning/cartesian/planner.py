@@ -61,6 +61,7 @@ class CartesianRequest:
     other_way: bool = False  # half turns of the tool the other way round
     blend: float | None = None  # [m of path] `with blend`; None: from the path
     legs: tuple[bool, bool] = (False, False)  # departure and approach legs
+    budget: object = None  # called with the motion's duration [s] before it is sampled (may raise)
 
     def between(self, segment: int) -> str:
         names = self.point_names or tuple(f"path point {i}" for i in range(len(self.poses)))
@@ -146,6 +147,7 @@ def _plan(req: CartesianRequest, ik, kin, base, rows: slice):
         return _in_place(req, spec)
     g = _Grid(*joints.on_grid(req.start_q), path)
     g = _Grid(g.s, g.q, g.dq, g.ddq, path, joints.grid_derivatives)
+    _singular_points(req, path, g)
     for last in range(CHECK_ROUNDS, 0, -1):
         free, fastest, shortest = _laws(req, path, g)
         try:
@@ -188,6 +190,25 @@ def _plan(req: CartesianRequest, ik, kin, base, rows: slice):
 
 
 CHECK_ROUNDS = 4
+SINGULAR = 1e-7  # the Jacobian's smallest singular value, relative to its median along the path
+
+
+def _singular_points(req: CartesianRequest, path: ToolPath, g: _Grid) -> None:
+    """A path point at (not near) a singularity of the arm: there the Jacobian loses rank and a
+    straight path asks some joint to turn without bound (Craig 7.41). A LimitError, as an
+    industrial controller refuses a linear motion through a wrist singularity."""
+    if req.rmrc:
+        return
+    s, _, jac = g.info
+    smallest = np.linalg.svd(jac, compute_uv=False)[:, -1]
+    median = float(np.median(smallest))
+    at = np.flatnonzero(smallest < SINGULAR * median)
+    if median > 0 and len(at):
+        segment, fraction = path.where(float(s[at[0]]))
+        raise LimitError(f"the path meets a singularity of the arm {fraction:.0%} of the way {req.between(segment)}, "
+                         "where a straight path would need a joint to turn without bound", req.span,
+                         hint="move in joint space (leave out 'linearly'), or start away from the singular "
+                              "configuration (for a wrist, joint 5 away from 0)", quantity="velocity")
 NEAR_LIMIT = 0.97  # a law that needs no more than this of any limit at the grid's points is checked no further
 
 
@@ -507,6 +528,8 @@ def _rmrc_fitted(req: CartesianRequest, joints: JointPath, law, rows: slice, kin
 
 def _sampled(req: CartesianRequest, path: ToolPath, joints: JointPath, law, asked: float, rows: slice, kin):
     duration = law.duration
+    if req.budget is not None:
+        req.budget(duration)
     times = sample_times(req.t0, duration, req.rate)
     s, sd, sdd = law.evaluate(times - req.t0)
     if req.rmrc:
