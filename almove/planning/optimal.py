@@ -158,7 +158,7 @@ def plan_time_optimal(req: JointMotionRequest) -> Motion:
     if spec.relation is not None:
         asked = spec.value
         if spec.relation is Relation.GE or spec.value >= shortest:
-            law = timelaw.Scaled(law, max(spec.value, shortest) / shortest) if spec.value > shortest else law
+            law = timelaw.Scaled(law, spec.value / shortest, spec.value) if spec.value > shortest else law
         elif spec.relation is Relation.EQ or spec.relation is Relation.LE:
             squeezed = timelaw.Scaled(law, spec.value / shortest) if spec.value > 0 else None
             violation = _needs(squeezed, s, dq, ddq, lim.vmax, lim.amax)[1] if squeezed is not None else None

@@ -135,9 +135,10 @@ class Pieces(Law):
 class Scaled(Law):
     """``law`` run ``factor`` times slower."""
 
-    def __init__(self, law: Law, factor: float):
+    def __init__(self, law: Law, factor: float, duration: float | None = None):
+        """``duration``: the duration asked, to the bit (law.duration * factor may round off it)."""
         self.law, self.factor = law, factor
-        self.duration, self.length = law.duration * factor, law.length
+        self.duration, self.length = law.duration * factor if duration is None else duration, law.length
 
     def times_at(self, s):
         return self.law.times_at(s) * self.factor

@@ -390,13 +390,13 @@ def _timed(req: CartesianRequest, free, fastest, shortest: float, g: _Grid):
                          hint=f"allow it time: `with duration >= {_ceil_ms(shortest):.3f}*seconds`, or leave "
                               "the duration to the planner")
     if spec.relation is Relation.GE:
-        return (free if free.duration >= total else timelaw.Scaled(free, total / free.duration)), total
+        return (free if free.duration >= total else timelaw.Scaled(free, total / free.duration, total)), total
     if spec.relation is Relation.LE and free.duration <= total:
         return free, total
     if total >= free.duration * (1 - 1e-12):
-        return timelaw.Scaled(free, total / free.duration), total
+        return timelaw.Scaled(free, total / free.duration, total), total
     if total >= shortest * (1 - 1e-12) and req.profile not in (Profile.CUBIC, Profile.QUINTIC):
-        return timelaw.Scaled(fastest, total / fastest.duration), total
+        return timelaw.Scaled(fastest, total / fastest.duration, total), total
     # The error names what breaks when the motion's own law is squeezed into the time asked.
     law = timelaw.Scaled(free, total / free.duration)
     vmax, amax = req.limits.vmax, req.limits.amax
