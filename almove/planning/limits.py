@@ -5,6 +5,7 @@ worst of them."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -47,9 +48,15 @@ def worst(needs) -> tuple[float, Violation | None]:
 
 
 def sampled_needs(qd: np.ndarray, qdd: np.ndarray, times: np.ndarray, vmax: np.ndarray, amax: np.ndarray):
-    """The needs of joint rates and accelerations at samples (N x dof), for :func:`worst`."""
+    """The needs of joint rates and accelerations at samples (N x dof), for :func:`worst`; the
+    bounds per joint (dof,) or per sample and joint (N x dof)."""
     n, dof = qd.shape
     joint = np.tile(np.arange(dof), n)
     when = np.repeat(times, dof)
-    return (("velocity", qd.ravel(), when, joint, np.tile(vmax, n)),
-            ("acceleration", qdd.ravel(), when, joint, np.tile(amax, n)))
+    return (("velocity", qd.ravel(), when, joint, np.broadcast_to(vmax, (n, dof)).ravel()),
+            ("acceleration", qdd.ravel(), when, joint, np.broadcast_to(amax, (n, dof)).ravel()))
+
+
+def ceil_ms(seconds: float) -> float:
+    """A duration rounded up to the millisecond, for a hint that fits when pasted."""
+    return math.ceil(seconds * 1000 * (1 + 1e-12)) / 1000

@@ -11,7 +11,6 @@ trapezoid (every joint starting and stopping together).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,7 +18,7 @@ import numpy as np
 from ..errors import LimitError, PlanningError, Span
 from . import timelaw
 from .blends import corner_blend
-from .limits import LIMIT_RTOL, worst
+from .limits import LIMIT_RTOL, ceil_ms, sampled_needs, worst
 from .plan import EndStates, Motion, Profile, Space, sorted_evaluation
 from .request import JointMotionRequest, Relation
 
@@ -120,10 +119,7 @@ def _needs(law, s, dq, ddq, vmax, amax):
     t = law.times_at(s)
     _, sd, sdd = law.evaluate(t)
     qd, qdd = dq * sd[:, None], dq * sdd[:, None] + ddq * (sd * sd)[:, None]
-    n, dof = dq.shape
-    joint, when = np.tile(np.arange(dof), n), np.repeat(t, dof)
-    return worst((("velocity", qd.ravel(), when, joint, np.tile(vmax, n)),
-                  ("acceleration", qdd.ravel(), when, joint, np.tile(amax, n))))
+    return worst(sampled_needs(qd, qdd, t, vmax, amax))
 
 
 def plan_time_optimal(req: JointMotionRequest) -> Motion:
@@ -162,7 +158,7 @@ def plan_time_optimal(req: JointMotionRequest) -> Motion:
         elif spec.relation is Relation.EQ or spec.relation is Relation.LE:
             squeezed = timelaw.Scaled(law, spec.value / shortest) if spec.value > 0 else None
             violation = _needs(squeezed, s, dq, ddq, lim.vmax, lim.amax)[1] if squeezed is not None else None
-            fits = math.ceil(shortest * 1000 * (1 + 1e-12)) / 1000
+            fits = ceil_ms(shortest)
             if violation is None:
                 raise LimitError(f"with duration {spec.relation.value} {spec.value:.6g} s the arm has no time to move",
                                  spec.span or req.span, hint=f"allow more time: `with duration >= {fits:.3f}*seconds`")

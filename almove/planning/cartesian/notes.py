@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 
 from ...errors import LimitError
-from ..limits import Violation
+from ..limits import Violation, ceil_ms
 from ..request import Relation
 
 
@@ -60,7 +59,7 @@ def limit_error(req, v: Violation | None, shortest: float, grid=None, pinned: bo
     """The LimitError of a duration too short for the path: the joint, its time, value and limit,
     and the shortest duration that fits, rounded up to the millisecond (which runs)."""
     spec = req.duration
-    fits = math.ceil(shortest * 1000 * (1 + 1e-12)) / 1000
+    fits = ceil_ms(shortest)
     if v is None:  # a law that no grid point shows too fast: only rounding can bring this here
         return LimitError(f"the motion cannot be timed in {spec.value:.6g} s", spec.span or req.span,
                           hint=f"allow more time: `with duration >= {fits:.3f}*seconds`")

@@ -17,12 +17,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from functools import cached_property
 
 import numpy as np
 
 from ...errors import AlmoveError, BranchSwitch, LimitError, PlanningError, Span
 from .. import timelaw
-from ..limits import LIMIT_RTOL, Violation, sampled_needs, worst
+from ..limits import LIMIT_RTOL, Violation, ceil_ms, sampled_needs, worst
 from ..plan import Motion, Profile, SampledSegment, Space, clip, sample_times
 from ..request import Limits, Relation
 from .geometry import STILL, Pose, ToolPath, build_path, has_half_turn, pose_step
@@ -120,7 +121,7 @@ class _Grid:
     path: ToolPath
     info: tuple | None = None  # (s, q', the Jacobians) on the first grid
 
-    @property
+    @cached_property
     def tool_rate(self) -> np.ndarray:
         return np.linalg.norm(self.path.state(self.s).dpos, axis=1)
 
@@ -359,12 +360,7 @@ def _need(law: timelaw.Law, s, dq, ddq, vmax, amax, t0: float, x_bound=None) -> 
     _, sd, sdd = law.evaluate(t)
     qd = dq * sd[:, None]
     qdd = dq * sdd[:, None] + ddq * (sd * sd)[:, None]
-    dof = dq.shape[1]
-    n = len(s)
-    joint, when = np.tile(np.arange(dof), n), np.repeat(t + t0, dof)
-    needs = [("velocity", qd.ravel(), when, joint, np.broadcast_to(vmax, (n, dof)).ravel()),
-             ("acceleration", qdd.ravel(), when, joint, np.broadcast_to(amax, (n, dof)).ravel())]
-    factor, violation = worst(needs)
+    factor, violation = worst(sampled_needs(qd, qdd, t + t0, vmax, amax))
     if x_bound is not None:
         speed_need = float(np.max(np.sqrt(np.maximum(sd * sd, 0.0) / x_bound)))
         factor = max(factor, speed_need)
@@ -387,7 +383,7 @@ def _timed(req: CartesianRequest, free, fastest, shortest: float, g: _Grid):
     if total <= 0 and spec.relation is not Relation.GE:
         raise LimitError(f"with duration {spec.relation.value} 0 s the tool has no time to move "
                          f"{req.between(0) if len(req.poses) == 2 else 'along its path'}", spec.span or req.span,
-                         hint=f"allow it time: `with duration >= {_ceil_ms(shortest):.3f}*seconds`, or leave "
+                         hint=f"allow it time: `with duration >= {ceil_ms(shortest):.3f}*seconds`, or leave "
                               "the duration to the planner")
     if spec.relation is Relation.GE:
         return (free if free.duration >= total else timelaw.Scaled(free, total / free.duration, total)), total
@@ -405,10 +401,6 @@ def _timed(req: CartesianRequest, free, fastest, shortest: float, g: _Grid):
         _, violation = _need(law, g.s, g.dq, g.ddq, *_margined(req.limits), req.t0)
         raise limit_error(req, violation, shortest, g.info, margin=PLANNING_MARGIN)
     raise limit_error(req, violation, shortest, g.info)
-
-
-def _ceil_ms(seconds: float) -> float:
-    return math.ceil(seconds * 1000 * (1 + 1e-12)) / 1000
 
 
 PIN_ROUNDS = 40
@@ -470,7 +462,7 @@ def _pinned(req: CartesianRequest, path: ToolPath, g: _Grid, free, fastest):
     slow = times > wanted * (1 + 1e-6)
     if slow.any():
         k = int(np.flatnonzero(slow)[0])
-        fits = math.ceil(times[k] * 1000 * (1 + 1e-12)) / 1000
+        fits = ceil_ms(times[k])
         what = req.between(k)
         # the joint that binds there: the fastest law, made that fast, shows it
         fastest_times = np.diff(fastest.times_at(path.points))
