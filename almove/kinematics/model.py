@@ -229,30 +229,26 @@ class Kinematics:
                 out[i] = acc.vector
             return out
         _, tool, axes, origins = self._chain_poses(qs, chain, joints=True) if frames is None else frames
-        n = len(qs)
-        omega = np.zeros((n, 3))  # angular velocity of the link before joint j
-        origin_velocity = np.zeros((n, 3))  # velocity of joint j's origin
-        tool_velocity = np.zeros((n, 3))
-        for j, (_, _, revolute) in enumerate(chain[0]):
-            if revolute:
-                tool_velocity += qds[:, j, None] * _cross(axes[j], tool - origins[j])
-            else:
-                tool_velocity += qds[:, j, None] * axes[j]
-        linear, angular = np.zeros((n, 3)), np.zeros((n, 3))
-        for j, (_, _, revolute) in enumerate(chain[0]):
-            if j > 0:  # the origin of joint j moves with the links before it
-                origin_velocity = origin_velocity + _cross(omega, origins[j] - origins[j - 1])
-                if not chain[0][j - 1][2]:
-                    origin_velocity = origin_velocity + qds[:, j - 1, None] * axes[j - 1]
-            z, rate = axes[j], qds[:, j, None]
-            z_dot = _cross(omega, z)
-            if revolute:
-                linear += rate * (_cross(z_dot, tool - origins[j]) + _cross(z, tool_velocity - origin_velocity))
-                angular += rate * z_dot
-                omega = omega + rate * z
-            else:
-                linear += rate * z_dot
-        return np.hstack([linear, angular])
+        # All joints at once (dof x 3 x N, each component a contiguous row): rz_j = qd_j z_j;
+        # omega_j, the angular velocity of the link before joint j, is the sum of rz_k over the
+        # revolute k < j; the velocity of joint j's origin is the sum over 0 < k <= j of
+        # omega_k x (o_k - o_(k-1)), plus the rates of the prismatic joints before it.
+        revolute = np.array([step[2] for step in chain[0]])[:, None, None]
+        axes, origins, tool = axes.transpose(0, 2, 1), origins.transpose(0, 2, 1), tool.T
+        rates = qds.T[:, None, :]
+        rz = rates * axes
+        omega = np.zeros_like(rz)
+        np.cumsum(np.where(revolute, rz, 0.0)[:-1], axis=0, out=omega[1:])
+        lever = tool[None] - origins
+        tool_velocity = np.where(revolute, _cross3(rz, lever), rz).sum(axis=0)
+        origin_velocity = np.zeros_like(rz)
+        steps = _cross3(omega[1:], origins[1:] - origins[:-1]) + np.where(revolute[:-1], 0.0, rz[:-1])
+        np.cumsum(steps, axis=0, out=origin_velocity[1:])
+        z_dot = _cross3(omega, axes)
+        turning = rates * (_cross3(z_dot, lever) + _cross3(axes, tool_velocity[None] - origin_velocity))
+        linear = np.where(revolute, turning, rates * z_dot).sum(axis=0)
+        angular = (np.where(revolute, rates, 0.0) * z_dot).sum(axis=0)
+        return np.vstack([linear, angular]).T
 
     def joint_frames(self, qs: np.ndarray):
         """For a chain of joints about or along frame axes: (the tool's position, each joint's
@@ -290,10 +286,11 @@ class Kinematics:
         return np.array(points)
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise cross products of N x 3 arrays (np.cross without its axis handling)."""
-    out = np.empty_like(a)
-    out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
-    out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
-    out[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+def _cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Cross products of ... x 3 x N arrays along their axis of size 3 (np.cross without its
+    axis handling)."""
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0, :] = a[..., 1, :] * b[..., 2, :] - a[..., 2, :] * b[..., 1, :]
+    out[..., 1, :] = a[..., 2, :] * b[..., 0, :] - a[..., 0, :] * b[..., 2, :]
+    out[..., 2, :] = a[..., 0, :] * b[..., 1, :] - a[..., 1, :] * b[..., 0, :]
     return out

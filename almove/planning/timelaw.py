@@ -43,9 +43,19 @@ class Law:
         s = np.asarray(s, dtype=float)
         if self.duration <= 0:
             return np.zeros_like(s)
+        # The same points are asked for more than once while a motion is planned (its grid):
+        # the last few answers are kept.
+        key = s.tobytes()
+        known = self.__dict__.setdefault("_times", {})
+        if key in known:
+            return known[key].copy()
         t = self._search(s)
         t = np.where(s <= 0, 0.0, t)
-        return np.where(s >= self.length, self.duration, t)
+        t = np.where(s >= self.length, self.duration, t)
+        if len(known) >= 8:
+            known.pop(next(iter(known)))
+        known[key] = t
+        return t.copy()
 
     def positions(self, t: np.ndarray) -> np.ndarray:
         """s alone at times t."""
@@ -164,11 +174,12 @@ class Smoothed(Law):
         coeffs = np.zeros((len(p.starts), p.coeffs.shape[1] + 1))
         coeffs[:, 1:] = p.coeffs / np.arange(1, p.coeffs.shape[1] + 1)
         ends = np.append(p.starts[1:], law.duration) - p.starts
-        offset = 0.0
-        for i in range(len(p.starts)):
-            coeffs[i, 0] = offset
-            offset = float(np.polynomial.polynomial.polyval(ends[i], coeffs[i]))
-        self._integral, self._starts, self._total = coeffs, p.starts, offset
+        gain = np.zeros(len(ends))  # each piece's integral over its own span
+        for k in range(coeffs.shape[1] - 1, 0, -1):
+            gain = (gain + coeffs[:, k]) * ends
+        totals = np.cumsum(gain)
+        coeffs[1:, 0] = totals[:-1]
+        self._integral, self._starts, self._total = coeffs, p.starts, float(totals[-1])
 
     def positions(self, t: np.ndarray) -> np.ndarray:
         t = _clip(t, 0.0, self.duration)

@@ -174,6 +174,10 @@ class PolynomialPiece(Piece):
         y, dy, ddy = (np.polynomial.polynomial.polyval(x, k).T for k in (c, d1, d2))
         y, dy, ddy = (np.broadcast_to(v, (len(x), 6)) for v in (y, dy, ddy))
         phi, dphi, ddphi = (v[:, 3:] / ROTATION_LENGTH for v in (y, dy, ddy))
+        if not c[:, 3:].any():  # the orientation stays that of the anchor
+            zero = np.zeros((len(x), 3))
+            return PathState(np.broadcast_to(self.anchor.rot, (len(x), 3, 3)), self.anchor.pos + y[:, :3],
+                             dy[:, :3].copy(), zero, ddy[:, :3].copy(), zero.copy())
         rots = np.matmul(self.anchor.rot, exp3_batch(phi))
         if self.kind == "line":  # phi and phi' are parallel: Jl phi' = phi', and phi'' = 0
             w = np.broadcast_to(dphi @ self.anchor.rot.T, (len(x), 3))
@@ -253,6 +257,9 @@ class ToolPath:
     def state(self, s) -> PathState:
         s = _clip(np.atleast_1d(np.asarray(s, dtype=float)), 0.0, self.length)
         index = _clip(np.searchsorted(self.starts, s, side="right") - 1, 0, len(self.pieces) - 1)
+        if len(index) and (index == index[0]).all():  # all on one piece
+            piece = self.pieces[index[0]]
+            return piece.state(_clip(s - self.starts[index[0]], 0.0, piece.length))
         n = len(s)
         out = [np.empty((n, 3, 3))] + [np.empty((n, 3)) for _ in range(5)]
         for i in np.unique(index):

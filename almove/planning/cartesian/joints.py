@@ -111,17 +111,18 @@ class JointPath:
                  + (-2 * u**3 + 3 * u**2) * gq[k + 1] + (u**3 - u**2) * h * gdq[k + 1])
         return self.ik.refine(state.rot, state.pos, guess)
 
-    def derivatives(self, s: np.ndarray, q: np.ndarray, state: PathState | None = None,
-                    jac: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """(q', q'') at s, given q there (and the local state and Jacobians, if known)."""
+    def derivatives(self, s: np.ndarray, q: np.ndarray,
+                    state: PathState | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(q', q'', the Jacobians' rows in use) at s, given q there (and the local state, if
+        known)."""
         state = self.local(s) if state is None else state
         rows = self.rows
-        frames = self.kin.joint_frames(q)
-        jac = self.kin.jacobians(q, frames)[:, rows] if jac is None else jac
+        frames = self.kin.joint_frames(q)  # shared by the Jacobians and the drifts
+        jac = self.kin.jacobians(q, frames)[:, rows]
         solve = rate_solver(jac)
         dq = solve(state.twist[:, rows])
         ddq = solve(state.twist_rate[:, rows] - self.kin.drifts(q, dq, frames)[:, rows])
-        return dq, ddq
+        return dq, ddq, jac
 
     def on_grid(self, start_q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(s, q, q', q'') on a grid fine enough that no joint moves more than MAX_STEP between
@@ -136,8 +137,7 @@ class JointPath:
             s = np.sort(np.concatenate([s, 0.5 * (s[:-1] + s[1:])[coarse]]))
             q = self.solve(s, start_q)
         self._branches(s, q)
-        jac = self.kin.jacobians(q)[:, self.rows]
-        dq, ddq = self.derivatives(s, q, jac=jac)
+        dq, ddq, jac = self.derivatives(s, q)
         for _ in range(REFINE_ROUNDS if self.redundant else 0):
             # A redundant arm's path is the least-norm one only as finely as the grid follows it:
             # where its steps are not what q' = J^+ x' makes them, the grid is halved there.
@@ -148,8 +148,7 @@ class JointPath:
                 break
             s = np.sort(np.concatenate([s, 0.5 * (s[:-1] + s[1:])[coarse]]))
             q = self.solve(s, start_q)
-            jac = self.kin.jacobians(q)[:, self.rows]
-            dq, ddq = self.derivatives(s, q, jac=jac)
+            dq, ddq, jac = self.derivatives(s, q)
         if self.redundant:
             self._known = (s, q, dq)
         self.grid_derivatives = (s, dq, jac)
@@ -159,7 +158,7 @@ class JointPath:
         """(q, q', q'') at the increasing values s."""
         state = self.local(s)
         q = self.solve(s, start_q, state)
-        return (q, *self.derivatives(s, q, state))
+        return (q, *self.derivatives(s, q, state)[:2])
 
     def _branches(self, s: np.ndarray, q: np.ndarray) -> None:
         i = find_branch_switch(self, s, q)

@@ -329,12 +329,17 @@ def _peak_need(law, s, dq, ddq, vmax, amax, bound=None, grid: bool = True) -> fl
     peak = float(_point_needs(law, s, dq, ddq, vmax, amax, bound).max()) if grid else 0.0
     t = np.linspace(0.0, law.duration, DENSE_TIMES + 1)
     at, sd, sdd = law.evaluate(t)
-    dqi = np.stack([np.interp(at, s, dq[:, j]) for j in range(dq.shape[1])], axis=1)
-    ddqi = np.stack([np.interp(at, s, ddq[:, j]) for j in range(dq.shape[1])], axis=1)
+    k = clip(np.searchsorted(s, at, side="right") - 1, 0, len(s) - 2)
+    h = s[k + 1] - s[k]
+    weight = clip((at - s[k]) / np.where(h > 0, h, 1.0), 0.0, 1.0)[:, None]
+
+    def between(values):  # linear interpolation of the rows at the grid points, all columns at once
+        return values[k] + weight * (values[k + 1] - values[k])
+
+    dqi, ddqi = between(dq), between(ddq)
     vmax, amax = np.asarray(vmax), np.asarray(amax)
     if vmax.ndim == 2:  # limits per grid point
-        vmax = np.stack([np.interp(at, s, vmax[:, j]) for j in range(dq.shape[1])], axis=1)
-        amax = np.stack([np.interp(at, s, amax[:, j]) for j in range(dq.shape[1])], axis=1)
+        vmax, amax = between(vmax), between(amax)
     qd, qdd = dqi * sd[:, None], dqi * sdd[:, None] + ddqi * (sd * sd)[:, None]
     need = np.maximum(np.max(np.abs(qd) / vmax, axis=1), np.sqrt(np.max(np.abs(qdd) / amax, axis=1)))
     if bound is not None:
