@@ -17,7 +17,7 @@ import numpy as np
 
 from ..errors import ArithmeticFault, ExecutionError, IKError, PlanningError, Span
 from ..lang import ast
-from ..planning.plan import Profile
+from ..planning.choices import Profile, Solver
 from ..planning.request import DurationSpec, JointMotionRequest, Limits, Relation, duration_problem
 from ..values.operations import compose, inverse
 from ..values.quantities import Frame, Joints, Trans, Vector
@@ -83,7 +83,7 @@ def read_options(s: ast.Move, evaluate: Evaluate, arm: Arm, per_joint) -> MoveOp
                     opts.profile = Profile(value.name)
                     opts.profile_given = True
                 elif name == "solver":
-                    opts.rmrc = value.name == "rmrc"
+                    opts.rmrc = Solver(value.name) is Solver.RMRC
                 elif name == "speed":
                     opts.speed = _positive(evaluate(value).value, "with speed", value.span)
                 elif name == "blend":

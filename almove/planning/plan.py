@@ -18,6 +18,7 @@ from functools import cached_property
 import numpy as np
 
 from ..errors import Span
+from .choices import Profile
 
 DEGREE = 5
 NCOEF = DEGREE + 1
@@ -40,21 +41,6 @@ def sample_times(t0: float, duration: float, rate: float) -> np.ndarray:
     else:
         times[-1] = end
     return times
-
-
-class Profile(enum.Enum):
-    """The time law of a motion (LANGUAGE.md section 5, ``with profile = NAME``)."""
-
-    SPLINE = "spline"
-    CUBIC = "cubic"
-    QUINTIC = "quintic"
-    LSPB = "lspb"
-    LSPB_EXACT = "lspb_exact"
-    TRAPEZOID = "trapezoid"
-    POLY434 = "poly434"
-    POLY353 = "poly353"
-    TIME_OPTIMAL = "time_optimal"
-    HOLD = "hold"
 
 
 class Space(enum.Enum):

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import enum
 from dataclasses import replace
 
 from ...errors import ClauseError, Span
+from ...planning.choices import CARTESIAN_PROFILES, Profile, Solver
 from ...values.dimension import DIMENSIONLESS, LENGTH, TIME
 from .. import ast
 from ..types import Kind
@@ -12,15 +14,44 @@ from .scope import Context, Scope, Variable
 from .words import suggest
 
 
-#: Clauses of a move: name -> the relations it takes.
-WITH_CLAUSES = {
-    "duration": ("=", "<=", ">="), "speed_factor": ("=",), "velocity": ("=", "<="),
-    "acceleration": ("=", "<="), "speed": ("=", "<="), "profile": ("=",), "synchronized": ("=",),
-    "solver": ("=",), "departure": ("=",), "approach": ("=",), "blend": ("=",),
+class With(enum.Enum):
+    """The ``with`` clauses of a move (docs/motion.md)."""
+
+    DURATION = "duration"
+    SPEED_FACTOR = "speed_factor"
+    VELOCITY = "velocity"
+    ACCELERATION = "acceleration"
+    SPEED = "speed"
+    PROFILE = "profile"
+    SYNCHRONIZED = "synchronized"
+    SOLVER = "solver"
+    DEPARTURE = "departure"
+    APPROACH = "approach"
+    BLEND = "blend"
+
+
+class Where(enum.Enum):
+    """The ``where`` items of a via point."""
+
+    DURATION = "duration"
+    VELOCITY = "velocity"
+
+
+_EQ, _LE, _GE = ast.Relation.EQ, ast.Relation.LE, ast.Relation.GE
+#: The relations each clause takes.
+RELATIONS: dict[With | Where, tuple[ast.Relation, ...]] = {
+    With.DURATION: (_EQ, _LE, _GE), With.SPEED_FACTOR: (_EQ,), With.VELOCITY: (_EQ, _LE),
+    With.ACCELERATION: (_EQ, _LE), With.SPEED: (_EQ, _LE), With.PROFILE: (_EQ,), With.SYNCHRONIZED: (_EQ,),
+    With.SOLVER: (_EQ,), With.DEPARTURE: (_EQ,), With.APPROACH: (_EQ,), With.BLEND: (_EQ,),
+    Where.DURATION: (_EQ,), Where.VELOCITY: (_EQ,),
 }
-WHERE_ITEMS = {"duration": ("=",), "velocity": ("=",)}
-PROFILES = ("spline", "cubic", "quintic", "lspb", "lspb_exact", "trapezoid", "poly434", "poly353", "time_optimal")
-SOLVERS = ("ik", "rmrc")
+#: What ``with profile`` and ``with solver`` name.
+CHOICES: dict[With, type[Profile] | type[Solver]] = {With.PROFILE: Profile, With.SOLVER: Solver}
+
+
+def _or(words: list[str]) -> str:
+    """``a, b or c``."""
+    return ", ".join(words[:-1]) + " or " + words[-1] if len(words) > 1 else "".join(words)
 
 
 class MoveClauses:
@@ -41,22 +72,21 @@ class MoveClauses:
             point = self._path_point(via.point, scope, inner, arm, f"via point {i + 1}")
             items, seen = [], set()
             for item in via.where:
-                name = item.name.name
-                self._clause_relation(item.name, item.relation, WHERE_ITEMS, "where", item.span)
-                if name in seen:
-                    raise ClauseError(f"via point {i + 1} has two 'where {name}'", item.span)
-                seen.add(name)
-                items.append(replace(item, value=self._where_value(name, item.value, scope, inner, arm)))
+                where = self._clause_relation(item.name, item.relation, Where, "where", item.span)
+                if where in seen:
+                    raise ClauseError(f"via point {i + 1} has two 'where {where.value}'", item.span)
+                seen.add(where)
+                items.append(replace(item, value=self._where_value(where, item.value, scope, inner, arm)))
             vias.append(replace(via, point=point, where=tuple(items)))
         clauses, seen_clauses, flags = [], {}, set()
         for clause in s.clauses:
             match clause:
                 case ast.WithClause(name, relation, value):
-                    self._clause_relation(name, relation, WITH_CLAUSES, "with", clause.span)
-                    if name.name in seen_clauses:
+                    kind = self._clause_relation(name, relation, With, "with", clause.span)
+                    if kind in seen_clauses:
                         raise ClauseError(f"'with {name.name}' is given twice in this move", clause.span)
-                    seen_clauses[name.name] = clause
-                    clauses.append(replace(clause, value=self._with_value(name.name, value, scope, inner, arm)))
+                    seen_clauses[kind] = clause
+                    clauses.append(replace(clause, value=self._with_value(kind, value, scope, inner, arm)))
                 case ast.FlagClause(flag):
                     if flag in flags:
                         raise ClauseError(f"'{flag.value}' is given twice", clause.span)
@@ -69,14 +99,18 @@ class MoveClauses:
         self._move_consistency(s, seen_clauses, flags, vias)
         return replace(s, target=target, via=tuple(vias), clauses=tuple(clauses))
 
-    def _clause_relation(self, name: ast.Ident, relation: ast.Relation, table: dict, word: str,
-                         span: Span | None) -> None:
-        if name.name not in table:
+    def _clause_relation(self, name: ast.Ident, relation: ast.Relation, clauses: type[With] | type[Where],
+                         word: str, span: Span | None) -> With | Where:
+        """The clause ``name`` names, if it takes ``relation``."""
+        names = [c.value for c in clauses]
+        if name.name not in names:
             raise ClauseError(f"there is no '{word} {name.name}' clause", name.span,
-                              hint=suggest(name.name, table, f"the {word} clauses are " + ", ".join(table)))
-        if relation.value not in table[name.name]:
-            allowed = " or ".join(f"'{r}'" for r in table[name.name])
+                              hint=suggest(name.name, names, f"the {word} clauses are " + ", ".join(names)))
+        clause = clauses(name.name)
+        if relation not in RELATIONS[clause]:
+            allowed = " or ".join(f"'{r.value}'" for r in RELATIONS[clause])
             raise ClauseError(f"'{word} {name.name}' takes {allowed}, not '{relation.value}'", span)
+        return clause
 
     def _path_point(self, e: ast.Expr, scope: Scope, ctx: Context, arm: Variable, what: str) -> ast.Expr:
         if isinstance(e, ast.Construct) and e.type is ast.TypeName.JOINTS and arm.arm is not None:
@@ -89,8 +123,8 @@ class MoveClauses:
             value = self._agree(value, st, LENGTH, f"{what}, a position,")
         return value
 
-    def _where_value(self, name: str, e: ast.Expr, scope: Scope, ctx: Context, arm: Variable) -> ast.Expr:
-        if name == "duration":
+    def _where_value(self, where: Where, e: ast.Expr, scope: Scope, ctx: Context, arm: Variable) -> ast.Expr:
+        if where is Where.DURATION:
             value, st = self._expr(e, scope, ctx)
             return self._require(value, st, Kind.SCALAR, TIME, "where duration")
         if isinstance(e, ast.Construct) and e.type is ast.TypeName.JOINTS:
@@ -105,59 +139,62 @@ class MoveClauses:
             value = self._agree(value, st, LENGTH / TIME, "where velocity")
         return value
 
-    def _with_value(self, name: str, e: ast.Expr, scope: Scope, ctx: Context, arm: Variable) -> ast.Expr:
-        if arm.arm is None and name in ("velocity", "acceleration"):
+    def _with_value(self, clause: With, e: ast.Expr, scope: Scope, ctx: Context, arm: Variable) -> ast.Expr:
+        name = clause.value
+        if arm.arm is None and clause in (With.VELOCITY, With.ACCELERATION):
             raise ClauseError(f"'with {name}' bounds an arm's joints: move the arm rather than the part",
                               e.span)
         dims = arm.arm.joint_dims if arm.arm is not None else ()
-        if name in ("profile", "solver"):
-            allowed = PROFILES if name == "profile" else SOLVERS
-            if not isinstance(e, ast.Name) or e.name not in allowed:
-                raise ClauseError(f"'with {name}' takes one of " + ", ".join(allowed), e.span,
-                                  hint=suggest(e.name, allowed, "") if isinstance(e, ast.Name) else None)
-            return e
-        if name == "velocity":
-            return self._per_joint(e, scope, ctx, tuple(d / TIME for d in dims), "with velocity")
-        if name == "acceleration":
-            return self._per_joint(e, scope, ctx, tuple(d / TIME**2 for d in dims), "with acceleration")
+        match clause:
+            case With.PROFILE | With.SOLVER:
+                allowed = [c.value for c in CHOICES[clause]]
+                if not isinstance(e, ast.Name) or e.name not in allowed:
+                    raise ClauseError(f"'with {name}' takes one of " + ", ".join(allowed), e.span,
+                                      hint=suggest(e.name, allowed, "") if isinstance(e, ast.Name) else None)
+                return e
+            case With.VELOCITY:
+                return self._per_joint(e, scope, ctx, tuple(d / TIME for d in dims), "with velocity")
+            case With.ACCELERATION:
+                return self._per_joint(e, scope, ctx, tuple(d / TIME**2 for d in dims), "with acceleration")
         value, st = self._expr(e, scope, ctx)
-        match name:
-            case "duration":
+        match clause:
+            case With.DURATION:
                 return self._require(value, st, Kind.SCALAR, TIME, "with duration")
-            case "speed_factor":
+            case With.SPEED_FACTOR:
                 self._expect_kind(value, st, (Kind.SCALAR,), "with speed_factor")
                 return self._agree(value, st, DIMENSIONLESS, "with speed_factor")
-            case "synchronized":
+            case With.SYNCHRONIZED:
                 self._expect_kind(value, st, (Kind.BOOLEAN,), "with synchronized")
                 return value
-            case "speed":
+            case With.SPEED:
                 return self._require(value, st, Kind.SCALAR, LENGTH / TIME, "with speed")
-            case "blend":
+            case With.BLEND:
                 return self._require(value, st, Kind.SCALAR, LENGTH, "with blend")
-            case "departure" | "approach":
+            case With.DEPARTURE | With.APPROACH:
                 self._expect_kind(value, st, (Kind.VECTOR, Kind.TRANS), f"with {name}",
                                   hint="a displacement vector, e.g. 5*cm*zhat, or a trans")
                 if st.kind is Kind.VECTOR:
                     value = self._agree(value, st, LENGTH, f"with {name}")
                 return value
-        raise AssertionError(name)
+        raise AssertionError(clause)
 
-    def _move_consistency(self, s: ast.Move, clauses: dict[str, ast.WithClause], flags: set,
+    def _move_consistency(self, s: ast.Move, clauses: dict[With, ast.WithClause], flags: set,
                           vias: list[ast.ViaPoint]) -> None:
-        profile = clauses.get("profile")
-        name = profile.value.name if profile is not None else None
-        if name in ("poly434", "poly353"):
-            missing = [c for c in ("departure", "approach") if c not in clauses]
+        profile = clauses.get(With.PROFILE)
+        law = Profile(profile.value.name) if profile is not None else None
+        if law in (Profile.POLY434, Profile.POLY353):
+            missing = [c.value for c in (With.DEPARTURE, With.APPROACH) if c not in clauses]
             if missing:
-                raise ClauseError(f"a {name} motion needs a lift-off and a set-down point: add "
+                raise ClauseError(f"a {law.value} motion needs a lift-off and a set-down point: add "
                                   + " and ".join(f"'with {c} = ...'" for c in missing), profile.span)
             if vias:
-                raise ClauseError(f"a {name} motion goes through its lift-off and set-down points "
+                raise ClauseError(f"a {law.value} motion goes through its lift-off and set-down points "
                                   "only; it takes no via points", vias[0].span)
-        if name == "trapezoid" and any(i.name.name == "velocity" for v in vias for i in v.where):
+        where_velocity = any(i.name.name == Where.VELOCITY.value for v in vias for i in v.where)
+        if law is Profile.TRAPEZOID and where_velocity:
             raise ClauseError("a trapezoid motion stops at every via point, so 'where velocity' "
                               "cannot apply", profile.span, hint="use cubic, quintic or spline")
-        if ast.Flag.DIRECTLY in flags and ("departure" in clauses or "approach" in clauses):
+        if ast.Flag.DIRECTLY in flags and (With.DEPARTURE in clauses or With.APPROACH in clauses):
             raise ClauseError("'directly' means no departure or approach point, but this move "
                               "gives one", s.span)
         cartesian = flags & {ast.Flag.LINEARLY, ast.Flag.CIRCULARLY}
@@ -166,16 +203,15 @@ class MoveClauses:
         if ast.Flag.CIRCULARLY in flags and len(vias) != 1:
             raise ClauseError("a circular move goes from the start through one via point to the target: "
                               f"give exactly one via point (this move has {len(vias)})", s.span)
-        if cartesian and name not in (None, "cubic", "quintic", "lspb", "lspb_exact", "time_optimal"):
-            raise ClauseError(f"a Cartesian motion times its path with cubic, quintic, lspb, lspb_exact or "
-                              f"time_optimal, "
-                              f"not {name}", profile.span)
-        if cartesian and any(i.name.name == "velocity" for v in vias for i in v.where):
+        if cartesian and law is not None and law not in CARTESIAN_PROFILES:
+            raise ClauseError(f"a Cartesian motion times its path with {_or([p.value for p in CARTESIAN_PROFILES])}, "
+                              f"not {law.value}", profile.span)
+        if cartesian and where_velocity:
             raise ClauseError("'where velocity' applies to joint-space motion", s.span)
-        for only_cartesian in ("speed", "solver", "blend"):
+        for only_cartesian in (With.SPEED, With.SOLVER, With.BLEND):
             if only_cartesian in clauses and not cartesian:
-                raise ClauseError(f"'with {only_cartesian}' applies to Cartesian motion", clauses[only_cartesian].span,
-                                  hint="add 'linearly'")
-        if "synchronized" in clauses and name != "trapezoid":
-            raise ClauseError("'with synchronized' applies to trapezoid motions", clauses["synchronized"].span,
+                raise ClauseError(f"'with {only_cartesian.value}' applies to Cartesian motion",
+                                  clauses[only_cartesian].span, hint="add 'linearly'")
+        if With.SYNCHRONIZED in clauses and law is not Profile.TRAPEZOID:
+            raise ClauseError("'with synchronized' applies to trapezoid motions", clauses[With.SYNCHRONIZED].span,
                               hint="add `with profile = trapezoid`")

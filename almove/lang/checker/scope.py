@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import enum
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -96,6 +97,22 @@ def prelude_scope(default_arm: ArmInfo | None = None) -> Scope:
     return scope
 
 
+class Use(enum.Enum):
+    """What a statement does with a variable it names: the verb of its messages."""
+
+    ASSIGN = "assign to"
+    SIGNAL = "signal"
+    WAIT = "wait on"
+    AFFIX = "affix"
+    UNFIX = "unfix"
+
+    @property
+    def example(self) -> ast.TypeName:
+        """The type of a declaration to suggest for an unknown name."""
+        return {Use.SIGNAL: ast.TypeName.EVENT, Use.WAIT: ast.TypeName.EVENT, Use.AFFIX: ast.TypeName.FRAME,
+                Use.UNFIX: ast.TypeName.FRAME}.get(self, ast.TypeName.SCALAR)
+
+
 @dataclass
 class Context:
     """Where the checker is: inside which procedure, inside a monitor, inside a move (of
@@ -140,21 +157,20 @@ class Names:
         for ident in d.names:
             self._declare_symbol(ident, Variable(kind, dim, ident.span), scope)
 
-    def _lookup(self, ident: ast.Ident, scope: Scope, kind: str = "scalar") -> Symbol:
+    def _lookup(self, ident: ast.Ident, scope: Scope, example: ast.TypeName = ast.TypeName.SCALAR) -> Symbol:
         symbol = scope.lookup(ident.name)
         if symbol is None:
             candidates = scope.visible_names() | set(BUILTIN_FUNCTIONS) | WORDS
             raise NameResolutionError(f"unknown name '{ident.name}'", ident.span,
                                       hint=suggest(ident.name, candidates,
-                                                    f"declare it first, e.g. `{kind} {ident.name};`"))
+                                                   f"declare it first, e.g. `{example.value} {ident.name};`"))
         return symbol
 
-    def _variable(self, ident: ast.Ident, scope: Scope, action: str) -> Variable:
-        symbol = self._lookup(ident, scope, "event" if action in ("signal", "wait on") else
-                              "frame" if action in ("affix", "unfix") else "scalar")
+    def _variable(self, ident: ast.Ident, scope: Scope, use: Use) -> Variable:
+        symbol = self._lookup(ident, scope, use.example)
         if isinstance(symbol, Procedure):
-            raise NameResolutionError(f"cannot {action} '{ident.name}': it is a procedure", ident.span)
-        if action == "assign to":
+            raise NameResolutionError(f"cannot {use.value} '{ident.name}': it is a procedure", ident.span)
+        if use is Use.ASSIGN:
             if symbol.kind in (Kind.ARM, Kind.HAND):
                 raise TypeMismatchError(f"cannot assign to the {symbol.kind.value} '{ident.name}'",
                                         ident.span, hint="arms and hands move by move, open and close "
@@ -172,8 +188,8 @@ class Names:
         var = scope.lookup(ident.name)
         return isinstance(var, Variable) and var.kind is Kind.ARM
 
-    def _frame_variable(self, ident: ast.Ident, scope: Scope, action: str) -> Variable:
-        var = self._variable(ident, scope, action)
+    def _frame_variable(self, ident: ast.Ident, scope: Scope, use: Use) -> Variable:
+        var = self._variable(ident, scope, use)
         if var.kind in (Kind.ARM, Kind.HAND):
             raise TypeMismatchError(f"the part of an affixment is a frame variable; '{ident.name}' is "
                                     f"{'an arm' if var.kind is Kind.ARM else 'a hand'}", ident.span,

@@ -10,7 +10,7 @@ from ...values.units import UNIT_WORDS, UNITS_STATEMENT_DIMENSIONS
 from .. import ast
 from .. import types as T
 from ..types import ANY, KIND_OF_TYPE, Kind, SType
-from .scope import Context, Procedure, Scope, Variable
+from .scope import Context, Procedure, Scope, Use, Variable
 from .words import counted, suggest
 
 
@@ -56,7 +56,7 @@ class Statements:
                 self._declare(s, scope)
                 return s
             case ast.Assign(target, value):
-                var = self._variable(target, scope, "assign to")
+                var = self._variable(target, scope, Use.ASSIGN)
                 value, st = self._expr(value, scope, ctx)
                 return replace(s, value=self._assign_value(var, target, value, st))
             case ast.CallStmt(name, args):
@@ -76,7 +76,7 @@ class Statements:
                 duration, st = self._expr(duration, scope, ctx)
                 return replace(s, duration=self._require(duration, st, Kind.SCALAR, TIME, "pause"))
             case ast.Signal(event) | ast.Wait(event):
-                var = self._variable(event, scope, "signal" if isinstance(s, ast.Signal) else "wait on")
+                var = self._variable(event, scope, Use.SIGNAL if isinstance(s, ast.Signal) else Use.WAIT)
                 if var.kind is not Kind.EVENT:
                     raise TypeMismatchError(f"'{event.name}' is {var.stype.describe()}, not an event",
                                             event.span, hint=f"declare it with `event {event.name};`")
@@ -89,14 +89,14 @@ class Statements:
                                            "to end the program use abort(\"...\")")
                 return s
             case ast.Affix(part, base, at, rigid):
-                self._frame_variable(part, scope, "affix")
+                self._frame_variable(part, scope, Use.AFFIX)
                 if self._is_arm(base, scope):
                     if rigid:
                         raise ClauseError(f"a part affixed to the arm '{base.name}' can follow it, but the arm "
                                           "cannot follow the part: affix it nonrigidly", s.span,
                                           hint=f"to move the arm by the part, write `move {part.name} to F`")
                 else:
-                    self._frame_variable(base, scope, "affix")
+                    self._frame_variable(base, scope, Use.AFFIX)
                 if part.name == base.name:
                     raise ClauseError(f"'{part.name}' cannot be affixed to itself", s.span)
                 if at is not None:
@@ -105,9 +105,9 @@ class Statements:
                                       hint="give the pose of the part relative to the base as a trans")
                 return replace(s, at=at)
             case ast.Unfix(part, base):
-                self._frame_variable(part, scope, "unfix")
+                self._frame_variable(part, scope, Use.UNFIX)
                 if not self._is_arm(base, scope):
-                    self._frame_variable(base, scope, "unfix")
+                    self._frame_variable(base, scope, Use.UNFIX)
                 return s
             case ast.ArmDecl():
                 return self._arm_decl(s, scope, ctx)
