@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import JointLimitError
+from ..errors import JointLimitError, Span
 from ..kinematics.ik import InverseKinematics
 from ..kinematics.model import ArmModel, Kinematics
 from ..values.dimension import TIME
@@ -57,7 +57,8 @@ class Arm:
         dims = joint_dimensions(self.model.joint_types)
         return Joints(tuple(Scalar(float(v), d) for v, d in zip(self.q, dims)))
 
-    def check_within_limits(self, q: np.ndarray, what: str) -> None:
+    def check_within_limits(self, q: np.ndarray, what: str, span: Span | None = None) -> None:
+        """A JointLimitError at ``span`` if ``q`` is outside the arm's position limits."""
         inside = self.model.within_limits(q)
         for j in np.flatnonzero(~inside):
             unit = self.model.unit_of(j)
@@ -66,7 +67,7 @@ class Arm:
             raise JointLimitError(
                 f"{what}: joint {j + 1} of {self.name} is {q[j]:.9g} {unit}, "
                 f"{'below its lower' if low else 'above its upper'} limit {bound:.9g} {unit}",
-                joint=int(j), value=float(q[j]), bound=float(bound),
+                span, joint=int(j), value=float(q[j]), bound=float(bound),
                 hint=f"the limits of joint {j + 1} are [{self.model.qmin[j]:.9g}, "
                      f"{self.model.qmax[j]:.9g}] {unit}")
 

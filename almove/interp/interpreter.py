@@ -15,7 +15,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..errors import (AbortError, AffixmentError, ArithmeticFault, ArmParameterError, DeadlockError, ExecutionError,
+from ..errors import (AbortError, AffixmentError, ArithmeticFault, DeadlockError, ExecutionError,
                       JointLimitError, LimitError, PlanningError, RuntimeDimensionError, SampleLimitError, Span,
                       StepLimitError, UninitializedError)
 from ..execution.timeline import ArmTimeline, HandMove, check_samples
@@ -69,12 +69,6 @@ class Thread:
     """One line of control: the program, or a branch of a cobegin. ``clock`` [s]."""
 
     clock: float = 0.0
-
-
-def _limits_span(s: ast.ArmDecl) -> Span | None:
-    """The span of an arm declaration's parameters, else of the whole declaration."""
-    named = [a for a in s.args if a.name is not None]
-    return named[0].span.to(named[-1].span) if named and named[0].span else s.span
 
 
 def _deadlock(blocked: Blocked) -> DeadlockError:
@@ -742,29 +736,19 @@ class Interpreter:
 
     # -- arms
     def _declare_arm(self, s: ast.ArmDecl, env: Env) -> Arm:
-        urdf, params, limits = None, {}, {}
-        dims = None
-        if s.model.name == "urdf":
-            tip = next((a.value.value for a in s.args if a.name is not None and a.name.name == "tip"), None)
-            urdf = (s.args[0].value.value, tip)
-        info = self.models.describe(s.model.name, urdf)
-        dims = info.joint_dims
-        for arg in s.args:
-            if arg.name is None or arg.name.name == "tip":
-                continue
-            value = self._eval(arg.value, env)
-            name = arg.name.name
-            if name in ("qmin", "qmax", "vmax", "amax"):
-                per = {"qmin": 0, "qmax": 0, "vmax": 1, "amax": 2}[name]
-                wanted = tuple(d / TIME**per for d in dims)
-                limits[name] = self._per_joint(value, wanted, f"the parameter '{name}'", arg.value.span)
+        """The arm of a checked declaration: its spec's expressions evaluated, its model built."""
+        spec = s.spec
+        dims = spec.info.joint_dims
+        params, limits = {}, {}
+        for setting in spec.settings:
+            value = self._eval(setting.value, env)
+            if setting.limit is not None:
+                wanted = tuple(d / TIME**setting.limit.per for d in dims)
+                limits[setting.name] = self._per_joint(value, wanted, f"the parameter '{setting.name}'",
+                                                       setting.value.span)
             else:
-                params[name] = value.value
-        try:
-            model = self.models.build(s.model.name, urdf, params, limits, s.name.name)
-        except (JointLimitError, ArmParameterError) as e:
-            e.span = _limits_span(s)
-            raise
+                params[setting.name] = value.value
+        model = self.models.build(spec.model, spec.urdf, params, limits, s.name.name, spec.span)
         base = STATION if s.at is None else self._eval(s.at, env)
         arm = Arm(s.name.name, model, base)
         if s.start is not None:
@@ -772,11 +756,7 @@ class Interpreter:
             what = "the start configuration"
         else:
             what = f"the home pose of {model.name} (give the start with `from joints(...)`)"
-        try:
-            arm.check_within_limits(arm.q, what)
-        except JointLimitError as e:
-            e.span = s.start.span if s.start is not None else s.span
-            raise
+        arm.check_within_limits(arm.q, what, s.start.span if s.start is not None else s.span)
         return arm
 
     def _per_joint(self, value, dims: tuple, what: str, span: Span | None) -> np.ndarray:

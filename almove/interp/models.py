@@ -15,9 +15,9 @@ from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from ..errors import ArmParameterError, JointLimitError, ModelError
+from ..errors import ArmParameterError, JointLimitError, ModelError, Span
 from ..kinematics.catalog import BUILTIN_MODELS, JointType
-from ..lang.checker import ArmInfo
+from ..lang.arms import ModelInfo
 from ..values.dimension import ANGLE, LENGTH
 
 if TYPE_CHECKING:
@@ -40,20 +40,25 @@ class ModelCatalog:
     def names(self) -> list[str]:
         return list(BUILTIN_MODELS)
 
-    def describe(self, model: str, urdf: tuple[str, str | None] | None = None) -> ArmInfo:
-        """What the checker needs to know of a model (raises ModelError if there is none)."""
+    def describe(self, model: str, urdf: tuple[str, str | None] | None = None,
+                 span: Span | None = None) -> ModelInfo:
+        """What the checker needs to know of a model; a model that does not exist, or a URDF
+        file that does not load, is a ModelError at ``span`` (where the program names it)."""
         if urdf is not None:
-            arm = self.urdf(*urdf)
-            return ArmInfo(arm.name, joint_dimensions(arm.joint_types), {})
+            try:
+                arm = self.urdf(*urdf)
+            except ModelError as e:
+                raise ModelError(e.message, span, hint=e.hint) from e
+            return ModelInfo(arm.name, joint_dimensions(arm.joint_types), {})
         definition = BUILTIN_MODELS.get(model)
         if definition is None:
             close = difflib.get_close_matches(model, list(BUILTIN_MODELS), n=1, cutoff=0.7)
-            raise ModelError(f"there is no model '{model}'",
+            raise ModelError(f"there is no model '{model}'", span,
                              hint=(f"did you mean '{close[0]}'? " if close else "") +
                                   "the built-in models are " + ", ".join(BUILTIN_MODELS) +
                                   ", or urdf(\"file.urdf\", tip = \"frame\")")
-        return ArmInfo(model, joint_dimensions(definition.joint_types),
-                       {p.name: p.dimension for p in definition.parameters})
+        return ModelInfo(model, joint_dimensions(definition.joint_types),
+                         {p.name: p.dimension for p in definition.parameters})
 
     def urdf(self, path: str, tip: str | None) -> ArmModel:
         from ..kinematics.urdf import load_urdf
@@ -64,32 +69,35 @@ class ModelCatalog:
         return self._urdf[key]
 
     def build(self, model: str, urdf: tuple[str, str | None] | None, params: dict[str, float],
-              limits: dict[str, np.ndarray], arm_name: str = "") -> ArmModel:
+              limits: dict[str, np.ndarray], arm_name: str = "", span: Span | None = None) -> ArmModel:
+        """The model with its parameters and limits; a parameter out of its range is an
+        ArmParameterError, and limits that contradict each other a JointLimitError, at ``span``
+        (the declaration's parameters)."""
         from ..kinematics.builtin import build_model
 
         for name, value in params.items():
             if not (value > 0 and math.isfinite(value)):
                 raise ArmParameterError(f"the parameter '{name}' of {arm_name or model} must be positive "
-                                        f"and finite, not {value:.9g} m")
+                                        f"and finite, not {value:.9g} m", span)
         arm = self.urdf(*urdf) if urdf is not None else build_model(model, params)
         if "hand_max" in params:
             arm = replace(arm, hand_max=params["hand_max"])
         if limits:
             arm = arm.with_limits(**limits)
-        _check_limits(arm, arm_name or arm.name)
+        _check_limits(arm, arm_name or arm.name, span)
         return arm
 
 
-def _check_limits(arm: ArmModel, name: str) -> None:
+def _check_limits(arm: ArmModel, name: str, span: Span | None) -> None:
     for j in range(arm.dof):
         unit = arm.unit_of(j)
         if not arm.qmin[j] <= arm.qmax[j]:
             raise JointLimitError(f"joint {j + 1} of {name}: qmin ({arm.qmin[j]:.9g} {unit}) is above "
-                                  f"qmax ({arm.qmax[j]:.9g} {unit})", joint=j, value=arm.qmin[j],
+                                  f"qmax ({arm.qmax[j]:.9g} {unit})", span, joint=j, value=arm.qmin[j],
                                   bound=arm.qmax[j], hint="the lower limit comes first: qmin <= qmax")
         for limit in ("vmax", "amax"):
             value = getattr(arm, limit)[j]
             if not (value > 0 and math.isfinite(value)):
                 per = "/s" if limit == "vmax" else "/s^2"
                 raise JointLimitError(f"joint {j + 1} of {name}: {limit} must be positive and finite, "
-                                      f"not {value:.9g} {unit}{per}", joint=j, value=value)
+                                      f"not {value:.9g} {unit}{per}", span, joint=j, value=value)

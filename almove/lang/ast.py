@@ -10,10 +10,13 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
-from typing import Union
+from typing import TYPE_CHECKING, Union
 
 from ..errors import Span
 from ..values.dimension import Dimension
+
+if TYPE_CHECKING:
+    from .arms import ArmSpec
 
 
 def _span() -> Span | None:
@@ -296,11 +299,15 @@ class ModelArg:
 
 @dataclass(frozen=True)
 class ArmDecl:
+    """``arm NAME = MODEL(ARGS) [at AT] [from START]``. The checker sets ``spec``: the model
+    and its parameters, read once (:mod:`almove.lang.arms`) and checked."""
+
     name: Ident
     model: Ident
     args: tuple[ModelArg, ...] = ()
     at: Expr | None = None
     start: Expr | None = None
+    spec: ArmSpec | None = field(default=None, repr=False, kw_only=True)
     span: Span | None = _span()
 
 

@@ -24,7 +24,8 @@ from pathlib import Path
 
 from ...errors import Span
 from .. import ast
-from .arm_decls import ArmDeclarations, ArmInfo, ModelCatalog
+from ..arms import ModelCatalog
+from .arm_decls import ArmDeclarations
 from .builtins import Builtins
 from .dimensions import Dimensions
 from .expressions import Expressions
@@ -32,7 +33,7 @@ from .moves import MoveClauses
 from .scope import Context, Names, Scope, prelude_scope
 from .statements import Statements
 
-__all__ = ["ArmInfo", "Checker", "ModelCatalog"]
+__all__ = ["Checker"]
 
 
 class Checker(Statements, MoveClauses, ArmDeclarations, Expressions, Builtins, Dimensions, Names):

@@ -2,35 +2,15 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
-from typing import Protocol
+from dataclasses import replace
 
-from ...errors import (ClauseError, DimensionError, ModelError, NameResolutionError, Span,
-                       TypeMismatchError, UnsupportedError)
+from ...errors import DimensionError, NameResolutionError, Span, TypeMismatchError, UnsupportedError
 from ...values.dimension import ANGLE, DIMENSIONLESS, LENGTH, TIME, Dimension
 from .. import ast
+from ..arms import Limit, ModelInfo, Setting, read_arm
 from ..types import ANY, Kind
 from .scope import Context, Scope, Variable
 from .words import counted, suggest
-
-
-@dataclass(frozen=True)
-class ArmInfo:
-    """What the checker knows of an arm's model: the dimension of each joint (an angle for a
-    revolute joint, a length for a prismatic one) and the model's own parameters."""
-
-    model: str
-    joint_dims: tuple[Dimension, ...]
-    parameters: dict[str, Dimension]
-
-    @property
-    def dof(self) -> int:
-        return len(self.joint_dims)
-
-
-class ModelCatalog(Protocol):
-    def describe(self, model: str, urdf: tuple[str, str | None] | None = None) -> ArmInfo:
-        """Raises ModelError for an unknown model or a URDF that does not load."""
 
 
 def _arm_argument(e: ast.Construct, scope: Scope) -> Variable | None:
@@ -62,32 +42,10 @@ class ArmDeclarations:
     def _arm_decl(self, s: ast.ArmDecl, scope: Scope, ctx: Context) -> ast.Stmt:
         if self.models is None:
             raise UnsupportedError("this checker has no arm models", s.span)
-        args = list(s.args)
-        urdf = None
-        if s.model.name == "urdf":
-            urdf, args = self._urdf_args(s, args)
-        elif any(a.name is None for a in args):
-            raise TypeMismatchError(f"the parameters of {s.model.name} are named, as in "
-                                    f"{s.model.name}(vmax = 2*rad/seconds)", s.model.span)
-        try:
-            info = self.models.describe(s.model.name, urdf)
-        except ModelError as e:
-            e.span = e.span or (s.model.span if urdf is None else s.args[0].span)
-            raise
-        checked: list[ast.ModelArg] = []
-        if urdf is not None:
-            path = ast.String(urdf[0], span=s.args[0].span)
-            checked.append(ast.ModelArg(None, path, span=s.args[0].span))
-            if urdf[1] is not None:
-                tip = next(a for a in s.args if a.name is not None and a.name.name == "tip")
-                checked.append(replace(tip, value=ast.String(urdf[1], span=tip.value.span)))
-        seen: set[str] = set()
-        for arg in args:
-            name = arg.name.name
-            if name in seen:
-                raise ClauseError(f"the parameter '{name}' is given twice", arg.span)
-            seen.add(name)
-            checked.append(replace(arg, value=self._model_parameter(name, arg, info, scope, ctx)))
+        spec = read_arm(s, self.base_dir)
+        info = self.models.describe(spec.model, spec.urdf, spec.model_span)
+        settings = tuple(replace(setting, value=self._model_parameter(setting, info, scope, ctx))
+                         for setting in spec.settings)
         at = s.at
         if at is not None:
             at, st = self._expr(at, scope, ctx)
@@ -101,43 +59,20 @@ class ArmDeclarations:
         if s.name.name == "yarm":  # AL's second arm and its hand
             scope.symbols["yhand"] = Variable(Kind.HAND, None, s.name.span, constant=True, hand_of="yarm",
                                               generation=self.generation)
-        return replace(s, args=tuple(checked), at=at, start=start)
+        return replace(s, at=at, start=start, spec=replace(spec, settings=settings, info=info))
 
-    def _urdf_args(self, s: ast.ArmDecl, args: list[ast.ModelArg]):
-        if not args or args[0].name is not None:
-            raise TypeMismatchError('urdf(...) needs the file first: urdf("robot.urdf", tip = "tool0")',
-                                    s.model.span)
-        path = str(self.base_dir / args[0].value.value)
-        rest, tip = [], None
-        for arg in args[1:]:
-            if arg.name is None:
-                raise TypeMismatchError("urdf(...) takes one file name", arg.span)
-            if arg.name.name == "tip":
-                if tip is not None:
-                    raise ClauseError("the parameter 'tip' is given twice", arg.span)
-                if not isinstance(arg.value, ast.String):
-                    raise TypeMismatchError('the tip of a URDF arm is the name of a frame, a string: '
-                                            'tip = "tool0"', arg.value.span)
-                tip = arg.value.value
-            else:
-                rest.append(arg)
-        return (path, tip), rest
-
-    def _model_parameter(self, name: str, arg: ast.ModelArg, info: ArmInfo, scope: Scope,
-                         ctx: Context) -> ast.Expr:
+    def _model_parameter(self, setting: Setting, info: ModelInfo, scope: Scope, ctx: Context) -> ast.Expr:
+        name = setting.name
         what = f"the parameter '{name}'"
-        if name in ("qmin", "qmax"):
-            return self._per_joint(arg.value, scope, ctx, info.joint_dims, what)
-        if name == "vmax":
-            return self._per_joint(arg.value, scope, ctx, tuple(d / TIME for d in info.joint_dims), what)
-        if name == "amax":
-            return self._per_joint(arg.value, scope, ctx, tuple(d / TIME**2 for d in info.joint_dims), what)
+        if setting.limit is not None:
+            per = setting.limit.per
+            return self._per_joint(setting.value, scope, ctx, tuple(d / TIME**per for d in info.joint_dims), what)
         dims = {"hand_max": LENGTH, **info.parameters}
         if name not in dims:
-            known = ["qmin", "qmax", "vmax", "amax", *dims]
-            raise NameResolutionError(f"{info.model} has no parameter '{name}'", arg.name.span,
+            known = [limit.value for limit in Limit] + list(dims)
+            raise NameResolutionError(f"{info.model} has no parameter '{name}'", setting.name_span,
                                       hint=suggest(name, known, "its parameters are " + ", ".join(known)))
-        value, st = self._expr(arg.value, scope, ctx)
+        value, st = self._expr(setting.value, scope, ctx)
         self._expect_kind(value, st, (Kind.SCALAR,), what)
         return self._agree(value, st, dims[name], what)
 

@@ -4,19 +4,16 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
 
 from ...errors import ClauseError, NameResolutionError, Span, TypeMismatchError
 from ...values.dimension import DIMENSION_WORDS, DIMENSIONLESS, LENGTH, TIME, Dimension
 from ...values.units import UNIT_WORDS
 from .. import ast
+from ..arms import ModelInfo
 from .. import types as T
 from ..types import KIND_OF_TYPE, Kind, SType
 from .builtins import BUILTIN_FUNCTIONS
 from .words import WORDS, suggest
-
-if TYPE_CHECKING:
-    from .arm_decls import ArmInfo
 
 
 @dataclass
@@ -27,7 +24,7 @@ class Variable:
     constant: bool = False
     generation: int = 0
     dim_from: Span | None = None  # the first assignment that gave the variable its dimension
-    arm: ArmInfo | None = None  # for an arm
+    arm: ModelInfo | None = None  # for an arm
     hand_of: str | None = None  # for a hand: the name of its arm
 
     @property
@@ -77,7 +74,7 @@ class Scope:
         return names
 
 
-def prelude_scope(default_arm: ArmInfo | None = None) -> Scope:
+def prelude_scope(default_arm: ModelInfo | None = None) -> Scope:
     """The predeclared names: unit words, constants and the default arm ``barm`` (with its
     hand ``bhand``)."""
     scope = Scope()
