@@ -1,6 +1,6 @@
 """The ``almove`` command: argument handling and rendering over :class:`almove.Session`.
 
-Exit status (LANGUAGE.md section 7): 0 success, 2 usage, 65 static error, 66 missing input
+Exit status (docs/errors.md, docs/commands.md): 0 success, 2 usage, 65 static error, 66 missing input
 file, 70 runtime error. stdout carries exactly what the program prints; diagnostics go to
 stderr as ``FILE:LINE:COL: error: ...`` with the source line and a caret.
 """

@@ -1,4 +1,4 @@
-"""AL's affixment: frames that move together (LANGUAGE.md section 4).
+"""AL's affixment: frames that move together (docs/language.md, section 7 "Affixment").
 
 ``affix A to B`` records A's pose relative to B. When B changes, A follows: A = B * rel. A
 ``rigid`` affixment works both ways: when A changes, B follows (B = A * inv(rel)). When a

@@ -1,4 +1,4 @@
-"""A move statement -> a joint-space motion request (LANGUAGE.md section 5, planning policy 1).
+"""A move statement -> a joint-space motion request (docs/motion.md, "Path points").
 
 Path points are the start, the departure point, the via points, the approach point and the
 target. Frames are tool poses in the station, solved by inverse kinematics one after another,
@@ -273,7 +273,7 @@ def request(s: ast.Move, evaluate: Evaluate, arm: Arm, t0: float, per_joint,
 
 def cartesian_request(s: ast.Move, evaluate: Evaluate, arm: Arm, t0: float, rate: float, per_joint,
                       part: Trans | None = None):
-    """A Cartesian move: its path points as station poses (LANGUAGE.md section 5, point 5).
+    """A Cartesian move: its path points as station poses (docs/motion.md, "Cartesian motion").
     For `move PART to F` (``part``: the part's pose on the tool) the path is the part's, and
     the tool follows it at the part's offset."""
     from ..planning.cartesian import CartesianRequest, Pose

@@ -1,6 +1,6 @@
 """Joint-space motion: path points and a profile -> a :class:`~almove.planning.plan.Motion`.
 
-The planning policy of LANGUAGE.md section 5:
+The planning policy of docs/motion.md ("Profiles", "Durations"):
 
 1. Each segment's *minimum time* is the slowest joint's minimum-time trapezoid under the limits
    (seeds/000). Segments pinned by ``where duration`` keep their time; the rest of the motion's

@@ -80,7 +80,7 @@ TORQUE = FORCE * LENGTH
 
 _NAMED_UNITS = {FORCE: "N", TORQUE: "N*m"}
 
-#: Dimension words usable in declarations (``distance scalar d;``), LANGUAGE.md section 2.
+#: Dimension words usable in declarations (``distance scalar d;``), docs/language.md section 3.
 DIMENSION_WORDS: dict[str, Dimension] = {
     "distance": LENGTH,
     "time": TIME,

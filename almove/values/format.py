@@ -1,4 +1,4 @@
-"""How ``print`` writes values (LANGUAGE.md section 2; docs/language.md "print").
+"""How ``print`` writes values (docs/language.md, section 3 "print").
 
 Numbers have 9 significant digits followed by their SI unit (``0.0962 m``, ``1.57079633 rad``,
 ``0.25 m/s``); dimensionless numbers are bare. A vector prints as its three components and

@@ -1,4 +1,4 @@
-"""Operators and built-in functions on run-time values (LANGUAGE.md section 2).
+"""Operators and built-in functions on run-time values (docs/language.md, "Operators and functions").
 
 The checker has already matched kinds and dimensions; these functions still check dimensions
 (cheaply) because values from procedures whose parameters carry no dimension word are only

@@ -1,4 +1,5 @@
-"""Unit words: predeclared scalars, each its size in SI units (LANGUAGE.md section 2)."""
+"""Unit words: predeclared scalars, each its size in SI units (docs/language.md, section 3
+"Values, types and dimensions")."""
 
 from __future__ import annotations
 

@@ -6,9 +6,10 @@ expression a static type (:mod:`almove.lang.types`) and returns the program with
 statement. Every problem is a :class:`~almove.errors.StaticError` with the span of the
 offending text; nothing runs until the whole program passes.
 
-The dimension rule (LANGUAGE.md section 2): a scalar or vector declared with a dimension word
-has that dimension; one declared without takes the dimension of the first value assigned to it
-in the program text, and every later assignment must agree.
+The dimension rule (docs/language.md, section 3 "Values, types and dimensions"): a scalar or
+vector declared with a dimension word has that dimension; one declared without takes the
+dimension of the first value assigned to it in the program text, and every later assignment
+must agree.
 
 One room per job, each a part of :class:`Checker`: :mod:`.scope` (symbols, scopes, declaring
 and looking up names), :mod:`.statements`, :mod:`.moves` (the move statement and its clauses),
