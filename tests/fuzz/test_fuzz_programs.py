@@ -1,5 +1,5 @@
 """Mutated programs never crash almove: `check` and `run` end with 0, 65 or 70 and a diagnostic,
-never a Python traceback (LANGUAGE.md section 7)."""
+never a Python traceback (docs/errors.md)."""
 
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
 """Arm declarations through the public API: almove.Session(...).run(source).
 
-`arm NAME = MODEL[(PARAM = value, ...)] [at FRAME] [from JOINTS];` (LANGUAGE.md section 3): the
+`arm NAME = MODEL[(PARAM = value, ...)] [at FRAME] [from JOINTS];` (docs/robots.md, "Declaring arms"): the
 tool frames of the built-in models (checked against Robotics Toolbox's DH models and against
 hand trigonometry for the planar ones), URDF arms, the default arm barm and --robot, and the
 errors a declaration can raise.

@@ -383,7 +383,7 @@ def test_sqrt_of_odd_dimension(src, text, what):
     assert_span(e, src, text)
 
 
-# --- dimensions: the first-assignment rule (LANGUAGE.md §2) ------------------------------------
+# --- dimensions: the first-assignment rule (docs/language.md §3) ------------------------------------
 
 
 @pytest.mark.parametrize(("src", "dim"), [

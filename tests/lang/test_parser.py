@@ -499,7 +499,7 @@ def test_function_procedure_used_in_expression():
 
 
 @pytest.mark.parametrize("source, expected", [
-    # the seed forms (LANGUAGE.md section 8)
+    # the seed forms (docs/motion.md)
     ("move barm to c with duration = 3*seconds",
      Move(I("barm"), N("c"), clauses=(with_("duration", Relation.EQ, secs(3)),))),
     ("move barm to c linearly with duration = 3*seconds",

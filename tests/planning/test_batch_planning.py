@@ -1,6 +1,6 @@
 """Batch planning: ``polynomial_ranges`` (exact extremes of polynomial pieces) against dense
 sampling, ``PieceTable``/``Segment.at`` against ``JointPieces.evaluate``, and the minimum-time
-policy (LANGUAGE.md section 5, policy 3) against TOPP-RA."""
+policy (docs/motion.md, "Durations" 3) against TOPP-RA."""
 
 from __future__ import annotations
 

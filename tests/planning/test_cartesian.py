@@ -1,4 +1,4 @@
-"""Property tests of Cartesian motion (LANGUAGE.md section 5, planning policy point 5).
+"""Property tests of Cartesian motion (docs/motion.md, "Cartesian motion").
 
 Two levels:
 

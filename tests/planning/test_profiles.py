@@ -1,6 +1,6 @@
 """Property tests of the joint-space planner, straight on ``plan_joint_motion``.
 
-Every profile of LANGUAGE.md section 5 (spline, cubic, quintic, lspb, lspb_exact, trapezoid
+Every profile of docs/motion.md, "Profiles" (spline, cubic, quintic, lspb, lspb_exact, trapezoid
 synchronized and not, poly434 and poly353 on four path points) is planned for random path
 points and random (generous or tight) velocity and acceleration limits, and the plan is
 checked against the contract: boundary conditions, via points, continuity, limits on a fine
@@ -358,7 +358,7 @@ def test_with_duration_equals_gives_exactly_T_split_by_minimum_times(name, profi
     for a, b in zip(m.segments[:-1], m.segments[1:]):
         assert b.t0 == pytest.approx(a.t1, rel=1e-12)
     # split in proportion to the minimum times, or where that split breaks a limit, in
-    # proportion to the segment times of the fastest motion (LANGUAGE.md section 5, policy 3)
+    # proportion to the segment times of the fastest motion (docs/motion.md, "Durations" 4)
     minimum = minimum_times(points, lim)
     proportional = np.allclose(durations / T, minimum / minimum.sum(), rtol=1e-9, atol=1e-12)
     if not proportional:

@@ -276,7 +276,7 @@ def test_niku_5_4_cruise_velocity(profile):
 
 
 def test_lspb_blend_acceleration_with_free_duration():
-    """A free duration is stretched until the motion fits (LANGUAGE.md section 5, policy 4): with a
+    """A free duration is stretched until the motion fits (docs/motion.md, "Durations" 5): with a
     10 deg/s^2 blend, 40 deg need at least 2 sqrt(40/10) = 4 s."""
     result = run_source("arm a = onelink from joints(30*deg);\n"
                         "move a to joints(70*deg) with profile = lspb with acceleration = 10*deg/seconds^2;\n")

@@ -1,4 +1,4 @@
-"""Dimension algebra, SI unit strings, descriptions and the dimension words of LANGUAGE.md §2."""
+"""Dimension algebra, SI unit strings, descriptions and the dimension words of docs/language.md section 3."""
 
 from __future__ import annotations
 
@@ -214,7 +214,7 @@ def test_dimension_words_of_language_md():
     }
     for word, dim in expected.items():
         assert DIMENSION_WORDS[word] == dim, word
-    # The only word beyond LANGUAGE.md's list is `mass`.
+    # The only word beyond AL's list is `mass` (docs/language.md marks it [ext]).
     assert set(DIMENSION_WORDS) - set(expected) == {"mass"}
     assert DIMENSION_WORDS["mass"] == MASS
 

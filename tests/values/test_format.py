@@ -1,5 +1,5 @@
 """How ``print`` writes values: 9 significant digits, the SI unit after numbers, readable
-vectors, rots, frames, trans and joints (LANGUAGE.md section 2)."""
+vectors, rots, frames, trans and joints (docs/language.md, section 3 "print")."""
 
 from __future__ import annotations
 
