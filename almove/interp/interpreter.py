@@ -658,6 +658,9 @@ class Interpreter:
             case ast.Coerce(operand, dim, unit):
                 return self._arith(lambda a, _: ops.coerce(a, dim, unit), self._eval(operand, env),
                                    None, e.span)
+            case ast.CoerceJoints(operand, dims, units):
+                dims = dims if dims is not None else self._here[-1][0].joint_dims()  # the arm being moved
+                return ops.coerce_joints(self._eval(operand, env), dims, dict(units))
             case ast.Negate(operand):
                 return ops.neg(self._eval(operand, env))
             case ast.Binary(op, left, right):

@@ -193,8 +193,23 @@ class Coerce:
     span: Span | None = _span()
 
 
+@dataclass(frozen=True)
+class CoerceJoints:
+    """Inserted by the checker where a joints value meets the joints of an arm: entry i should
+    have dimension ``dims[i]``, and a dimensionless entry is multiplied by the unit of the
+    ``units`` statement in force for that dimension (``units``: (dimension, unit) pairs), as a
+    bare number in ``joints(...)`` written there would be. ``dims`` is None where the arm is
+    known only when the program runs (a procedure's arm parameter): the joints of the arm being
+    moved. Entries of other dimensions are left to the run-time check of the arm's joints."""
+
+    operand: Expr
+    dims: tuple[Dimension, ...] | None
+    units: tuple[tuple[Dimension, float], ...]
+    span: Span | None = _span()
+
+
 Expr = Union[Number, String, Boolean, Name, Here, Negate, Binary, Power, Compare, Logic, Not,
-             Wrt, Magnitude, Call, Construct, Coerce]
+             Wrt, Magnitude, Call, Construct, Coerce, CoerceJoints]
 
 
 # --- statements ----------------------------------------------------------------------------

@@ -2,7 +2,8 @@
 
 The checker infers them before anything runs. ``ANY`` is the dimension of a procedure
 parameter declared without a dimension word: it agrees with every dimension statically and is
-checked at run time instead.
+checked at run time instead. A joints value carries the dimension of each entry where the
+checker knows them (``joints(10*deg, 5*cm)``, ``joints(barm)``).
 """
 
 from __future__ import annotations
@@ -65,6 +66,9 @@ def dim_div(a: Dim, b: Dim) -> Dim:
 class SType:
     kind: Kind
     dim: Dim | None = None
+    #: For joints: the dimension of each entry, or None when it is known only at run time (a
+    #: procedure's joints parameter, variables assigned joints of different shapes).
+    entries: tuple[Dim, ...] | None = None
 
     def describe(self) -> str:
         if self.kind in DIMENSIONED and self.dim is not None:
@@ -84,6 +88,10 @@ def scalar(dim: Dim) -> SType:
 
 def vector(dim: Dim) -> SType:
     return SType(Kind.VECTOR, dim)
+
+
+def joints(entries: tuple[Dim, ...] | None) -> SType:
+    return SType(Kind.JOINTS, entries=entries)
 
 
 BOOLEAN = SType(Kind.BOOLEAN)

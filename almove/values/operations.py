@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from .dimension import ANGLE, DIMENSIONLESS, LENGTH, Dimension
-from .quantities import (DimensionFault, Frame, Pose, Rot, Scalar, Trans, ValueFault, Vector,
+from .quantities import (DimensionFault, Frame, Joints, Pose, Rot, Scalar, Trans, ValueFault, Vector,
                          axis_angle, finite, rotation_about)
 
 
@@ -191,6 +191,16 @@ def coerce(a: Scalar | Vector, dim: Dimension, unit: float | None):
             return Scalar(a.value * unit, dim)
         return Vector(a.xyz * unit, dim)
     raise DimensionFault(f"{a.dim.describe()} stands where {dim.describe()} is needed")
+
+
+def coerce_joints(a: Joints, dims: tuple[Dimension, ...], units: dict[Dimension, float]) -> Joints:
+    """``a`` where an arm's joints of dimensions ``dims`` are needed: a dimensionless entry
+    whose joint's dimension has a unit in ``units`` is in that unit. Anything else is left as it
+    is, for the arm's own check of its joint values."""
+    if len(a.values) != len(dims):
+        return a
+    return Joints(tuple(Scalar(v.value * units[d], d) if v.dim.is_dimensionless and d in units else v
+                        for v, d in zip(a.values, dims)))
 
 
 # --- built-in functions ----------------------------------------------------------------------

@@ -8,7 +8,8 @@ from ...errors import DimensionError, NameResolutionError, Span, TypeMismatchErr
 from ...values.dimension import ANGLE, DIMENSIONLESS, LENGTH, TIME, Dimension
 from .. import ast
 from ..arms import Limit, ModelInfo, Setting, read_arm
-from ..types import ANY, Kind
+from ..types import ANY, Kind, SType
+from .dimensions import example
 from .scope import Context, Scope, Variable
 from .words import counted, suggest
 
@@ -103,7 +104,7 @@ class ArmDeclarations:
             return replace(e, args=tuple(entries))
         value, st = self._expr(e, scope, ctx)
         if st.kind is Kind.JOINTS:
-            return value  # its entries are checked against the joints when it runs
+            return self._joints_value(value, st, dims, what)
         if joints_only or st.kind is not Kind.SCALAR:
             raise TypeMismatchError(f"{what} must be {'' if joints_only else 'a scalar or '}joints(...), "
                                     f"not {st.describe()}", value.span)
@@ -111,3 +112,31 @@ class ArmDeclarations:
             raise TypeMismatchError(f"{what}: this arm has revolute and prismatic joints, so give one "
                                     "value per joint", value.span, hint="write joints(v1, v2, ...)")
         return self._agree(value, st, dims[0], what)
+
+    def _joints_value(self, value: ast.Expr, st: SType, dims: tuple[Dimension, ...], what: str) -> ast.Expr:
+        """A joints value (not written out as joints(...) here) where an arm's joints need
+        ``dims``. Where the checker knows its entries, their number and dimensions must fit, and
+        bare numbers take the unit of their joint from the ``units`` statement in force here, as
+        in a joints(...) written here (a :class:`~almove.lang.ast.CoerceJoints` node)."""
+        if st.entries is not None:
+            name = f"'{value.name}'" if isinstance(value, ast.Name) else "this joints value"
+            if len(st.entries) != len(dims):
+                raise TypeMismatchError(f"{what} needs {counted(len(dims), 'joint value')} (one per joint), "
+                                        f"but {name} has {len(st.entries)}", value.span)
+            for i, (have, need) in enumerate(zip(st.entries, dims)):
+                kind = "revolute" if need == ANGLE else "prismatic" if need == LENGTH else None
+                label = f"joint {i + 1}{f' ({kind})' if kind else ''} in {what}"
+                if have == DIMENSIONLESS and self._unit(need, self._scope) is None:
+                    word = {ANGLE: "deg", LENGTH: "cm"}.get(need)
+                    hint = (f"give the joint values units where they are written, e.g. joints(30*deg, 5*cm), "
+                            f"or say which unit bare numbers are in: `units {word};`" if word else
+                            f"write the values here, with units: joints({example(need)}, ...)")
+                    raise DimensionError(f"{label} needs {need.describe()}, but {name} gives a bare number",
+                                         value.span, hint=hint)
+                if have not in (need, ANY, DIMENSIONLESS):
+                    raise DimensionError(f"{label} takes {need.describe()}, but {name} gives {have.describe()}",
+                                         value.span, hint="a revolute joint takes an angle, a prismatic one a length")
+            if all(have == need for have, need in zip(st.entries, dims)):
+                return value
+        units = tuple((d, unit) for d in (ANGLE, LENGTH) if d in dims and (unit := self._unit(d, self._scope)))
+        return ast.CoerceJoints(value, dims, units, span=value.span) if units else value

@@ -7,7 +7,7 @@ from dataclasses import replace
 from typing import TYPE_CHECKING
 
 from ...errors import DimensionError, TypeMismatchError
-from ...values.dimension import ANGLE, DIMENSIONLESS, LENGTH
+from ...values.dimension import ANGLE, DIMENSIONLESS, LENGTH, TIME
 from .. import ast
 from .. import types as T
 from ..types import ANY, Kind, SType
@@ -112,8 +112,11 @@ class Builtins:
         if len(e.args) != 1 or not isinstance(e.args[0], ast.Name):
             raise TypeMismatchError(f"{name}(...) takes the name of an arm", e.span,
                                     hint=f"for example {name}(barm)")
-        self._arm(ast.Ident(e.args[0].name, span=e.args[0].span), scope)
-        return e, SType(Kind.HAND) if fn is Builtin.HAND else T.JOINTS
+        arm = self._arm(ast.Ident(e.args[0].name, span=e.args[0].span), scope).arm
+        if fn is Builtin.HAND:
+            return e, SType(Kind.HAND)
+        per = 1 if fn is Builtin.QD else 2
+        return e, T.joints(None if arm is None else tuple(d / TIME**per for d in arm.joint_dims))
 
     def _extreme(self, e: ast.Call, name: str, scope: Scope, ctx: Context) -> tuple[ast.Expr, SType]:
         """``min(a, ...)``, ``max(a, ...)``: scalars of one dimension."""

@@ -24,10 +24,10 @@ def _unit_word(dim: Dimension) -> str:
 def _hint_for(dim: T.Dim) -> str | None:
     if not isinstance(dim, Dimension) or dim.is_dimensionless:
         return None
-    return f"write it with a unit, as `{_example(dim)}`"
+    return f"write it with a unit, as `{example(dim)}`"
 
 
-def _example(dim: Dimension) -> str:
+def example(dim: Dimension) -> str:
     """A value of dimension ``dim`` written with unit words: `2*deg/seconds^2`."""
     if dim in _UNIT_EXAMPLE:
         return _UNIT_EXAMPLE[dim][1]
@@ -79,7 +79,7 @@ class Dimensions:
         self._expect_kind(e, st, (kind,), what)
         if st.dim == DIMENSIONLESS and dim not in UNITS_STATEMENT_DIMENSIONS:
             raise DimensionError(f"{what} needs {dim.describe()}, but this is a bare number", e.span,
-                                 hint=f"give it a unit, e.g. `{_example(dim)}`")
+                                 hint=f"give it a unit, e.g. `{example(dim)}`")
         return self._agree(e, st, dim, what)
 
     def _unify(self, left: ast.Expr, lt: SType, right: ast.Expr, rt: SType, verb: str

@@ -103,7 +103,7 @@ class Expressions:
                 return self._construct(e, scope, ctx)
             case ast.Call():
                 return self._call(e, scope, ctx)
-            case ast.Coerce():
+            case ast.Coerce() | ast.CoerceJoints():
                 raise AssertionError("the parser never makes Coerce nodes")
         raise AssertionError(f"unhandled expression {e!r}")
 
@@ -219,7 +219,8 @@ class Expressions:
             case ast.TypeName.JOINTS:
                 if len(e.args) == 1 and isinstance(e.args[0], ast.Name) and \
                         isinstance(var := scope.lookup(e.args[0].name), Variable) and var.kind is Kind.ARM:
-                    return e, T.JOINTS  # joints(ARM): the arm's configuration now [ext]
+                    # joints(ARM): the arm's configuration now [ext]
+                    return e, T.joints(var.arm.joint_dims if var.arm is not None else None)
                 args = self._args(e, scope, ctx, None, name)
                 if not args:
                     raise TypeMismatchError("joints(...) needs at least one joint value", e.span)
@@ -228,7 +229,7 @@ class Expressions:
                     if st.dim not in (ANGLE, LENGTH, DIMENSIONLESS, ANY):
                         raise DimensionError(f"a joint value is an angle or a length, not {st.describe()}",
                                              a.span)
-                return replace(e, args=tuple(a for a, _ in args)), T.JOINTS
+                return replace(e, args=tuple(a for a, _ in args)), T.joints(tuple(st.dim for _, st in args))
         raise TypeMismatchError(f"there is no {name}(...) constructor", e.span)
 
     def _call(self, e: ast.Call, scope: Scope, ctx: Context) -> tuple[ast.Expr, SType]:

@@ -121,6 +121,8 @@ class MoveClauses:
                           hint="a frame (a tool pose), a vector (a position) or joints(...)")
         if st.kind is Kind.VECTOR:
             value = self._agree(value, st, LENGTH, f"{what}, a position,")
+        if st.kind is Kind.JOINTS:
+            value = self._joints_value(value, st, arm.arm.joint_dims, what)
         return value
 
     def _where_value(self, where: Where, e: ast.Expr, scope: Scope, ctx: Context, arm: Variable) -> ast.Expr:
@@ -137,6 +139,8 @@ class MoveClauses:
                           hint="a Cartesian velocity, e.g. vector(0, 0.1, 0)*m/seconds, or joints(...) of rates")
         if st.kind is Kind.VECTOR:
             value = self._agree(value, st, LENGTH / TIME, "where velocity")
+        if st.kind is Kind.JOINTS and arm.arm is not None:
+            value = self._joints_value(value, st, tuple(d / TIME for d in arm.arm.joint_dims), "where velocity")
         return value
 
     def _with_value(self, clause: With, e: ast.Expr, scope: Scope, ctx: Context, arm: Variable) -> ast.Expr:

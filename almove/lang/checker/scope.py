@@ -26,10 +26,11 @@ class Variable:
     dim_from: Span | None = None  # the first assignment that gave the variable its dimension
     arm: ModelInfo | None = None  # for an arm
     hand_of: str | None = None  # for a hand: the name of its arm
+    entries: tuple[T.Dim, ...] | None = None  # for joints: each entry's dimension, if known
 
     @property
     def stype(self) -> SType:
-        return SType(self.kind, self.dim)
+        return SType(self.kind, self.dim, self.entries)
 
 
 @dataclass

@@ -166,6 +166,14 @@ class Statements:
             raise TypeMismatchError(f"cannot assign {st.describe()} to '{target.name}', which is "
                                     f"{var.stype.describe() if var.dim is not None or var.kind not in T.DIMENSIONED else 'a ' + var.kind.value}",
                                     value.span)
+        if var.kind is Kind.JOINTS:
+            # The entries' dimensions are those of the first assignment in the text, until one
+            # disagrees; from there on they are checked when the program runs.
+            if var.dim_from is None:
+                var.entries, var.dim_from = st.entries, value.span
+            elif var.entries != st.entries:
+                var.entries = None
+            return value
         if var.kind not in T.DIMENSIONED:
             return value
         if var.dim is None:
