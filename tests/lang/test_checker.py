@@ -626,6 +626,8 @@ def test_here_outside_a_move():
     ("move barm to station with speed = 1*m/seconds;", "'with speed' applies to Cartesian motion"),
     ("move barm to station linearly with profile = trapezoid;",
      "a Cartesian motion times its path with cubic, quintic, lspb, lspb_exact or time_optimal, not trapezoid"),
+    ("move barm to station linearly with duration >= 2*seconds with speed = 1*m/seconds;",
+     "'with speed =' and 'with duration' both decide how long this motion takes: give one of them"),
 ])
 def test_cartesian_clause_errors(src, message):
     from almove.interp.models import ModelCatalog
@@ -635,6 +637,16 @@ def test_cartesian_clause_errors(src, message):
         checker.check(parse("print(1);\n" + src))
     assert info.value.message == message
     assert info.value.span.line == 2
+
+
+def test_a_speed_bound_goes_with_a_duration():
+    from almove.interp.models import ModelCatalog
+
+    checker = Checker(ModelCatalog(), "puma560")
+    checker.check(parse("move barm to station linearly with speed <= 1*m/seconds with duration = 2*seconds;"))
+    with pytest.raises(ClauseError) as info:
+        checker.check(parse("move barm to station linearly with speed = 1*m/seconds with duration = 2*seconds;"))
+    assert info.value.hint == "to keep the tool's speed under a bound and fix the duration, write `with speed <= ...`"
 
 
 def test_arm_declarations_are_unsupported_without_arm_models():

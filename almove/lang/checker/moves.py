@@ -216,6 +216,13 @@ class MoveClauses:
             if only_cartesian in clauses and not cartesian:
                 raise ClauseError(f"'with {only_cartesian.value}' applies to Cartesian motion",
                                   clauses[only_cartesian].span, hint="add 'linearly'")
+        speed = clauses.get(With.SPEED)
+        if speed is not None and speed.relation is ast.Relation.EQ and With.DURATION in clauses:
+            # The tool cruising at v gives the motion its time: a duration cannot fix it too.
+            raise ClauseError("'with speed =' and 'with duration' both decide how long this motion takes: "
+                              "give one of them", speed.span,
+                              hint="to keep the tool's speed under a bound and fix the duration, write "
+                                   "`with speed <= ...`")
         if With.SYNCHRONIZED in clauses and law is not Profile.TRAPEZOID:
             raise ClauseError("'with synchronized' applies to trapezoid motions", clauses[With.SYNCHRONIZED].span,
                               hint="add `with profile = trapezoid`")
