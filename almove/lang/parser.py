@@ -7,6 +7,7 @@ loaded once with Lark's LALR parser. No Lark type leaves this module: syntax err
 
 from __future__ import annotations
 
+import difflib
 import functools
 import math
 import sys
@@ -138,6 +139,10 @@ def _syntax_error(e: lark.exceptions.UnexpectedInput, source: str) -> ParseError
             hint = f"is a '*' missing? A number takes a unit by multiplication: `2*{text}`"
         elif text == "<-":
             hint = "'<-' assigns; to compare with a negative number write '< -'"
+        elif token.type == "NAME" and (word := _near_keyword(text, e.expected)):
+            hint = f"did you mean '{word}'?"
+        elif token.type in ("TYPE", "ARM_WORD") and _in_parameters(source[:token.start_pos]):
+            hint = "parameter groups are separated by ';', as in `procedure go(arm a; frame f)`"
         elif token.type in ("NAME", "TYPE", "NUMBER", "STRING") or text.isalpha():
             hint = "is a ';' missing before it?" if e.expected & {"SEMICOLON"} else None
         message = f"unexpected {_describe_token(token)}"
@@ -145,6 +150,21 @@ def _syntax_error(e: lark.exceptions.UnexpectedInput, source: str) -> ParseError
             message += f"; expected {_join(expected)}"
         return _error(message, span, hint, False)
     return _error(str(e), Span(line, column, line, column + 1, pos, pos + 1), None, False)
+
+
+def _near_keyword(text: str, expected) -> str | None:
+    """The keyword that may come here nearest the name ``text`` (``linear``: ``linearly``)."""
+    words = {term.pattern.value for term in _lark().terminals if term.name in expected
+             and isinstance(term.pattern, lark.lexer.PatternStr) and term.pattern.value.isalpha()}
+    close = difflib.get_close_matches(text.lower(), sorted(words), n=1, cutoff=0.75)
+    return close[0] if close else None
+
+
+def _in_parameters(before: str) -> bool:
+    """Whether ``before`` (the text before a token) ends inside a procedure's parameter list
+    after a ','."""
+    head, word, params = before.lower().rpartition("procedure")
+    return bool(word) and "(" in params and ")" not in params and params.rstrip().endswith(",")
 
 
 @functools.cache

@@ -639,6 +639,17 @@ def test_cartesian_clause_errors(src, message):
     assert info.value.span.line == 2
 
 
+@pytest.mark.parametrize(("src", "text", "hint"), [
+    ("vector v; v <- xhat; print(v.unit);", "unit", "write `unit(v)`: '.' is the dot product of two vectors"),
+    ("frame f; f <- station; print(f.orient);", "orient", "write `orient(f)`: '.' is the dot product of two vectors"),
+    ("print(pos);", "pos", "call it: `pos(...)`"),
+])
+def test_a_function_used_as_a_value(src, text, hint):
+    e = error(src, NameResolutionError)
+    assert e.message == f"'{text}' is a function, not a value" and e.hint == hint
+    assert_span(e, src, text, 2 if src.count(text) > 1 else 1)
+
+
 def test_a_speed_bound_goes_with_a_duration():
     from almove.interp.models import ModelCatalog
 

@@ -800,6 +800,12 @@ def test_parse_error_is_a_static_error():
     ("x <- 1;\ny <- 2 3;", 2, 8, "is a ';' missing before it?"),
     ("x <- 3 $ 4;", 1, 8, None),
     ("x <- a < b < c", 1, 12, None),
+    # a word near a keyword that may come there is a misspelt keyword, not a missing ';'
+    ("move barm to f linear;", 1, 16, "did you mean 'linearly'?"),
+    ("move barm to f whith duration = 2*seconds;", 1, 16, "did you mean 'with'?"),
+    ("procedure go(scalar a, frame f); print(a);", 1, 24,
+     "parameter groups are separated by ';', as in `procedure go(arm a; frame f)`"),
+    ("frame a, scalar b;", 1, 10, None),
 ])
 def test_syntax_error_position_and_hint(source, line, column, hint):
     error = parse_error(source)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from ...errors import ClauseError, DimensionError, TypeMismatchError
+from ...errors import ClauseError, DimensionError, NameResolutionError, TypeMismatchError
 from ...values.dimension import ANGLE, DIMENSIONLESS, LENGTH
 from .. import ast
 from .. import types as T
@@ -108,6 +108,9 @@ class Expressions:
         raise AssertionError(f"unhandled expression {e!r}")
 
     def _name(self, e: ast.Name, name: str, scope: Scope) -> SType:
+        if name in BUILTIN_FUNCTIONS and scope.lookup(name) is None:
+            raise NameResolutionError(f"'{name}' is a function, not a value", e.span,
+                                      hint=f"call it: `{name}(...)`")
         symbol = self._lookup(ast.Ident(name, span=e.span), scope)
         if isinstance(symbol, Procedure):
             raise TypeMismatchError(f"'{name}' is a procedure, not a value", e.span,
@@ -126,6 +129,12 @@ class Expressions:
 
     def _binary(self, e: ast.Binary, scope: Scope, ctx: Context) -> tuple[ast.Expr, SType]:
         left, lt = self._expr(e.left, scope, ctx)
+        if e.op is ast.BinaryOp.DOT and isinstance(e.right, ast.Name) and e.right.name in BUILTIN_FUNCTIONS \
+                and scope.lookup(e.right.name) is None:
+            # `barm.pos`: a function is not a field of a value; '.' is the dot product.
+            subject = e.left.name if isinstance(e.left, ast.Name) else "..."
+            raise NameResolutionError(f"'{e.right.name}' is a function, not a value", e.right.span,
+                                      hint=f"write `{e.right.name}({subject})`: '.' is the dot product of two vectors")
         right, rt = self._expr(e.right, scope, ctx)
         op = e.op
         kinds = (lt.kind, rt.kind)
