@@ -120,6 +120,11 @@ def truncate(motion: Motion, t_stop: float) -> Motion:
                    notes=motion.notes + (f"stopped by a monitor at t = {t_stop:.3f} s",))
 
 
+_PARAMETER_HINT = ("the value comes from a procedure parameter without a dimension word; give it one, and "
+                   "the checker finds this before the program runs")
+_JOINTS_HINT = "an arm with revolute and prismatic joints has joint values of two dimensions: take one, as qd(a)[1]"
+
+
 class _Return(Exception):
     def __init__(self, value: object):
         self.value = value
@@ -250,7 +255,7 @@ class Interpreter:
             case ast.CallStmt(name, args):
                 closure = env.lookup(name.name)
                 try:
-                    yield from self._call(closure, [self._eval(a, env) for a in args], thread)
+                    yield from self._call(closure, self._arguments(closure, args, env), thread)
                 except _Return:
                     pass
             case ast.Print(args):
@@ -589,8 +594,14 @@ class Interpreter:
             env.cells[param.name.name] = Cell(param.name.name, value)
         yield from self._stmts((decl.body,), env, thread)
 
+    def _arguments(self, closure: Closure, args: tuple[ast.Expr, ...], env: Env) -> list:
+        """The values of a call's arguments; an arm parameter gets the arm itself (its name read
+        as a value is its tool frame) [ext]."""
+        return [self._value(env, a.name, a.span) if p.type is ast.TypeName.ARM else self._eval(a, env)
+                for p, a in zip(closure.decl.params, args)]
+
     def _call_function(self, e: ast.Call, closure: Closure, env: Env):
-        args = [self._eval(a, env) for a in e.args]
+        args = self._arguments(closure, e.args, env)
         try:
             for item in self._call(closure, args, Thread(self.thread.clock)):
                 if isinstance(item, Blocked):
@@ -630,13 +641,11 @@ class Interpreter:
         return self._cell(env, ident).value
 
     # -- expressions
-    def _arith(self, fn, a, b, span: Span | None):
+    def _arith(self, fn, a, b, span: Span | None, hint: str = _PARAMETER_HINT):
         try:
             return fn(a, b)
         except DimensionFault as e:
-            raise RuntimeDimensionError(str(e), span, hint="the value comes from a procedure parameter "
-                                        "without a dimension word; give it one, and the checker finds "
-                                        "this before the program runs") from None
+            raise RuntimeDimensionError(str(e), span, hint=hint) from None
         except ValueFault as e:
             raise ArithmeticFault(str(e), span) from None
         except FloatingPointError as e:  # numpy overflowed before the operation could check
@@ -688,7 +697,10 @@ class Interpreter:
             case ast.Wrt(vec, frame):
                 return self._arith(ops.wrt, self._eval(vec, env), self._eval(frame, env), e.span)
             case ast.Magnitude(operand):
-                return ops.magnitude(self._eval(operand, env))
+                return self._arith(lambda a, _: ops.magnitude(a), self._eval(operand, env), None, e.span,
+                                   _JOINTS_HINT)
+            case ast.Index(operand, index):
+                return self._arith(ops.joint, self._eval(operand, env), self._eval(index, env), e.span, _JOINTS_HINT)
             case ast.Construct(ast.TypeName.JOINTS, (ast.Name(name),)) if \
                     isinstance(arm := self._value(env, name, e.span), Arm):
                 return arm.joints()

@@ -33,6 +33,7 @@ class TypeName(enum.Enum):
     STRING = "string"
     EVENT = "event"
     JOINTS = "joints"
+    ARM = "arm"  # of procedure parameters only [ext]; an arm is declared by `arm NAME = MODEL`
 
 
 class BinaryOp(enum.Enum):
@@ -164,6 +165,15 @@ class Magnitude:
 
 
 @dataclass(frozen=True)
+class Index:
+    """``J[i]``: entry ``i`` of the joints value ``J``, counted from 1 like q1..qN [ext]."""
+
+    operand: Expr
+    index: Expr
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
 class Call:
     """A built-in function (``sin``, ``pos``, ...) or a function procedure."""
 
@@ -209,7 +219,7 @@ class CoerceJoints:
 
 
 Expr = Union[Number, String, Boolean, Name, Here, Negate, Binary, Power, Compare, Logic, Not,
-             Wrt, Magnitude, Call, Construct, Coerce, CoerceJoints]
+             Wrt, Magnitude, Index, Call, Construct, Coerce, CoerceJoints]
 
 
 # --- statements ----------------------------------------------------------------------------

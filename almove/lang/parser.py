@@ -392,6 +392,10 @@ class _ToAst(Transformer_NonRecursive):
         return [ast.Param(_ident(n), _type(type_token), _ident(dim) if dim is not None else None,
                           span=_token_span(n)) for n in names]
 
+    def arm_param_group(self, meta, c):
+        _, *names = c
+        return [ast.Param(_ident(n), ast.TypeName.ARM, span=_token_span(n)) for n in names]
+
     # -- expressions
     def number(self, meta, c):
         value = float(c[0])
@@ -427,6 +431,9 @@ class _ToAst(Transformer_NonRecursive):
 
     def args(self, meta, c):
         return tuple(c)
+
+    def index(self, meta, c):
+        return ast.Index(c[0], c[1], span=_meta_span(meta))
 
     def magnitude(self, meta, c):
         return ast.Magnitude(c[0], span=_meta_span(meta))

@@ -138,12 +138,33 @@ def norm(v: np.ndarray) -> float:
 
 
 def magnitude(a) -> Scalar:
+    """``|a|``: a vector's length, a scalar's absolute value, and for joints the largest
+    absolute entry (the fastest joint of ``|qd(barm)|``), whose entries need one dimension."""
     match a:
         case Vector(v, d):
             return Scalar(finite(norm(v)), d)
         case Scalar(x, d):
             return Scalar(abs(x), d)
+        case Joints(values):
+            dims = {v.dim for v in values}
+            if len(dims) > 1:
+                raise DimensionFault("|...| of joints is the largest of its entries, so they must have one "
+                                     "dimension, not " + " and ".join(sorted(d.describe() for d in dims)))
+            return Scalar(max(abs(v.value) for v in values), values[0].dim)
     raise ValueFault(f"cannot take the magnitude of {type(a).__name__}")
+
+
+def joint(a: Joints, i: Scalar) -> Scalar:
+    """``a[i]``: entry ``i`` of a joints value, counted from 1."""
+    if not i.dim.is_dimensionless:
+        raise DimensionFault(f"an index is a whole number, not {i.dim.describe()}")
+    if not (math.isfinite(i.value) and i.value == int(i.value)):
+        raise ValueFault(f"an index is a whole number, not {i.value:.9g}")
+    n = len(a.values)
+    if not 1 <= i.value <= n:
+        raise ValueFault(f"this joints value has {n} joint{'s' * (n != 1)}, counted from 1: there is no "
+                         f"joint {i.value:.9g}")
+    return a.values[int(i.value) - 1]
 
 
 def wrt(v: Vector, f) -> Vector:

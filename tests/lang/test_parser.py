@@ -220,7 +220,7 @@ def test_lines_are_counted_through_comments():
 # --- declarations ------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("type_name", list(TypeName))
+@pytest.mark.parametrize("type_name", [t for t in TypeName if t is not TypeName.ARM])  # `arm a = MODEL`
 def test_declaration_of_every_type(type_name):
     assert parse(f"{type_name.value} a;") == program(Decl(type_name, (I("a"),)))
 
@@ -804,6 +804,8 @@ def test_parse_error_is_a_static_error():
     ("move barm to f linear;", 1, 16, "did you mean 'linearly'?"),
     ("move barm to f whith duration = 2*seconds;", 1, 16, "did you mean 'with'?"),
     ("procedure go(scalar a, frame f); print(a);", 1, 24,
+     "parameter groups are separated by ';', as in `procedure go(arm a; frame f)`"),
+    ("procedure go(arm a, frame f); move a to f;", 1, 21,
      "parameter groups are separated by ';', as in `procedure go(arm a; frame f)`"),
     ("frame a, scalar b;", 1, 10, None),
 ])

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from ...errors import DimensionError, NameResolutionError, Span, TypeMismatchError, UnsupportedError
-from ...values.dimension import ANGLE, DIMENSIONLESS, LENGTH, TIME, Dimension
+from ...values.dimension import ANGLE, DIMENSIONLESS, LENGTH, TIME
 from .. import ast
 from ..arms import Limit, ModelInfo, Setting, read_arm
 from ..types import ANY, Kind, SType
@@ -54,7 +54,7 @@ class ArmDeclarations:
                               hint="a frame in the station, e.g. frame(nilrot, vector(0, 0, 0.5)*m)")
         start = s.start
         if start is not None:
-            start = self._per_joint(start, scope, ctx, info.joint_dims, f"the start of arm '{s.name.name}'",
+            start = self._per_joint(start, scope, ctx, info, 0, f"the start of arm '{s.name.name}'",
                                     joints_only=True)
         self._declare_symbol(s.name, Variable(Kind.ARM, None, s.name.span, constant=True, arm=info), scope)
         if s.name.name == "yarm":  # AL's second arm and its hand
@@ -66,8 +66,7 @@ class ArmDeclarations:
         name = setting.name
         what = f"the parameter '{name}'"
         if setting.limit is not None:
-            per = setting.limit.per
-            return self._per_joint(setting.value, scope, ctx, tuple(d / TIME**per for d in info.joint_dims), what)
+            return self._per_joint(setting.value, scope, ctx, info, setting.limit.per, what)
         dims = {"hand_max": LENGTH, **info.parameters}
         if name not in dims:
             known = [limit.value for limit in Limit] + list(dims)
@@ -77,17 +76,24 @@ class ArmDeclarations:
         self._expect_kind(value, st, (Kind.SCALAR,), what)
         return self._agree(value, st, dims[name], what)
 
-    def _per_joint(self, e: ast.Expr, scope: Scope, ctx: Context, dims: tuple[Dimension, ...],
+    def _per_joint(self, e: ast.Expr, scope: Scope, ctx: Context, info: ModelInfo | None, per: int,
                    what: str, joints_only: bool = False) -> ast.Expr:
-        """A value for every joint: one scalar for all (when the joints are alike) or
-        ``joints(...)`` with one entry per joint, each of its joint's dimension."""
+        """A value for every joint of an arm of model ``info``, per second ``per`` times: one
+        scalar for all (when the joints are alike) or ``joints(...)`` with one entry per joint,
+        each of its joint's dimension. For an arm known only when the program runs (``info``
+        None: a procedure's arm parameter) each entry is an angle or a length (per second
+        ``per`` times), and the run checks them against the arm's joints."""
+        dims = None if info is None else tuple(d / TIME**per for d in info.joint_dims)
         if isinstance(e, ast.Construct) and e.type is ast.TypeName.JOINTS:
             source = _arm_argument(e, scope)
             if source is not None:
-                if source.arm.dof != len(dims):
+                if dims is not None and source.arm is not None and source.arm.dof != len(dims):
                     raise TypeMismatchError(f"{what} needs {counted(len(dims), 'joint value')}, but "
                                             f"joints({e.args[0].name}) has {source.arm.dof}", e.span)
                 return e
+            if dims is None:
+                return self._any_joints(replace(e, args=tuple(self._any_joint(a, i, per, what, scope, ctx)
+                                                              for i, a in enumerate(e.args))), per)
             if len(e.args) != len(dims):
                 raise TypeMismatchError(f"{what} needs {counted(len(dims), 'joint value')} (one per "
                                         f"joint), not {len(e.args)}", e.span)
@@ -104,20 +110,26 @@ class ArmDeclarations:
             return replace(e, args=tuple(entries))
         value, st = self._expr(e, scope, ctx)
         if st.kind is Kind.JOINTS:
-            return self._joints_value(value, st, dims, what)
+            return self._joints_value(value, st, info, per, what)
         if joints_only or st.kind is not Kind.SCALAR:
             raise TypeMismatchError(f"{what} must be {'' if joints_only else 'a scalar or '}joints(...), "
                                     f"not {st.describe()}", value.span)
+        if dims is None:
+            return self._any_joint(value, None, per, what, scope, ctx)
         if len(set(dims)) > 1:
             raise TypeMismatchError(f"{what}: this arm has revolute and prismatic joints, so give one "
                                     "value per joint", value.span, hint="write joints(v1, v2, ...)")
         return self._agree(value, st, dims[0], what)
 
-    def _joints_value(self, value: ast.Expr, st: SType, dims: tuple[Dimension, ...], what: str) -> ast.Expr:
-        """A joints value (not written out as joints(...) here) where an arm's joints need
-        ``dims``. Where the checker knows its entries, their number and dimensions must fit, and
-        bare numbers take the unit of their joint from the ``units`` statement in force here, as
-        in a joints(...) written here (a :class:`~almove.lang.ast.CoerceJoints` node)."""
+    def _joints_value(self, value: ast.Expr, st: SType, info: ModelInfo | None, per: int, what: str) -> ast.Expr:
+        """A joints value (not written out as joints(...) here) where the joints of an arm of
+        model ``info`` need values per second ``per`` times. Where the checker knows its
+        entries, their number and dimensions must fit, and bare numbers take the unit of their
+        joint from the ``units`` statement in force here, as in a joints(...) written here (a
+        :class:`~almove.lang.ast.CoerceJoints` node)."""
+        if info is None:
+            return self._any_joints(value, per)
+        dims = tuple(d / TIME**per for d in info.joint_dims)
         if st.entries is not None:
             name = f"'{value.name}'" if isinstance(value, ast.Name) else "this joints value"
             if len(st.entries) != len(dims):
@@ -140,3 +152,25 @@ class ArmDeclarations:
                 return value
         units = tuple((d, unit) for d in (ANGLE, LENGTH) if d in dims and (unit := self._unit(d, self._scope)))
         return ast.CoerceJoints(value, dims, units, span=value.span) if units else value
+
+    def _any_joint(self, e: ast.Expr, i: int | None, per: int, what: str, scope: Scope, ctx: Context) -> ast.Expr:
+        """Entry ``i`` of a value per joint (None: one scalar for every joint) for an arm known
+        only when the program runs: an angle or a length, per second ``per`` times, or a bare
+        position that takes the unit of its joint (see :meth:`_any_joints`)."""
+        value, st = self._expr(e, scope, ctx)
+        label = what if i is None else f"joint {i + 1} in {what}"
+        self._expect_kind(value, st, (Kind.SCALAR,), label)
+        angle, length = ANGLE / TIME**per, LENGTH / TIME**per
+        if st.dim in (angle, length, ANY) or (st.dim == DIMENSIONLESS and per == 0):
+            return value
+        wanted = f"{angle.describe()} or {length.describe()}"
+        if st.dim == DIMENSIONLESS:
+            raise DimensionError(f"{label} needs {wanted}, but this is a bare number", value.span,
+                                 hint=f"give it a unit, e.g. `{example(angle)}`")
+        raise DimensionError(f"{label} takes {wanted}, not {st.describe()}", value.span)
+
+    def _any_joints(self, value: ast.Expr, per: int) -> ast.Expr:
+        """Joint positions for an arm known only when the program runs: bare entries take the
+        unit of their joint's kind from the ``units`` statement in force here."""
+        units = tuple((d, unit) for d in (ANGLE, LENGTH) if (unit := self._unit(d, self._scope)))
+        return ast.CoerceJoints(value, None, units, span=value.span) if per == 0 and units else value

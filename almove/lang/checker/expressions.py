@@ -23,6 +23,18 @@ def _constant_integer(e: ast.Expr) -> int | None:
     return None
 
 
+def _joints_text(e: ast.Expr) -> str:
+    """How a message names a joints value: ``joints(barm)``, ``qd(barm)``, ``'j'``."""
+    match e:
+        case ast.Construct(ast.TypeName.JOINTS, (ast.Name(name),)):
+            return f"joints({name})"
+        case ast.Call(ast.Ident(fn), (ast.Name(name),)):
+            return f"{fn}({name})"
+        case ast.Name(name):
+            return f"'{name}'"
+    return "this joints value"
+
+
 def _operator_hint(op: ast.BinaryOp) -> str | None:
     if op is ast.BinaryOp.DOT:
         return "'.' is the dot product of two vectors"
@@ -97,8 +109,12 @@ class Expressions:
                 return replace(e, vector=vec, frame=frame), vt
             case ast.Magnitude(operand):
                 operand, st = self._expr(operand, scope, ctx)
-                self._expect_kind(operand, st, (Kind.VECTOR, Kind.SCALAR), "'|...|'")
+                self._expect_kind(operand, st, (Kind.VECTOR, Kind.SCALAR, Kind.JOINTS), "'|...|'")
+                if st.kind is Kind.JOINTS:
+                    return replace(e, operand=operand), T.scalar(self._largest(operand, st))
                 return replace(e, operand=operand), T.scalar(st.dim)
+            case ast.Index():
+                return self._index(e, scope, ctx)
             case ast.Construct():
                 return self._construct(e, scope, ctx)
             case ast.Call():
@@ -126,6 +142,43 @@ class Expressions:
                                  hint=f"assign it first, or declare it with a dimension word, e.g. "
                                       f"`distance {symbol.kind.value} {name};`")
         return symbol.stype
+
+    def _largest(self, operand: ast.Expr, st: SType) -> T.Dim:
+        """The dimension of ``|J|``, the largest absolute entry of a joints value [ext]: its
+        entries' one dimension (ANY where the run finds it)."""
+        dims = set(st.entries or (ANY,)) - {ANY}
+        if len(dims) > 1:
+            first = st.entries[0]
+            other = next(i for i, d in enumerate(st.entries) if d not in (first, ANY))
+            raise DimensionError(f"|...| of joints is the largest of its entries, so they must have one "
+                                 f"dimension, but in {_joints_text(operand)} joint 1 is {first.describe()} and "
+                                 f"joint {other + 1} {st.entries[other].describe()}", operand.span,
+                                 hint=f"take one joint, e.g. |{_joints_text(operand).strip(chr(39))}[1]|")
+        return dims.pop() if dims and ANY not in (st.entries or (ANY,)) else ANY
+
+    def _index(self, e: ast.Index, scope: Scope, ctx: Context) -> tuple[ast.Expr, SType]:
+        """``J[i]``: entry ``i`` of a joints value, counted from 1 [ext]."""
+        operand, st = self._expr(e.operand, scope, ctx)
+        if st.kind is not Kind.JOINTS:
+            raise TypeMismatchError(f"'[...]' takes one entry of a joints value, not of {st.describe()}", operand.span,
+                                    hint="joints(ARM)[i] is joint i of the arm, counted from 1")
+        index, it = self._expr(e.index, scope, ctx)
+        self._expect_kind(index, it, (Kind.SCALAR,), "an index")
+        if it.dim not in (DIMENSIONLESS, ANY):
+            raise DimensionError(f"an index is a whole number, not {it.describe()}", index.span)
+        n = _constant_integer(index)
+        if isinstance(index, ast.Number) and n is None:
+            raise TypeMismatchError(f"an index is a whole number, not {index.value:g}", index.span)
+        checked = replace(e, operand=operand, index=index)
+        if st.entries is None:
+            return checked, T.scalar(ANY)
+        if n is not None:
+            if not 1 <= n <= len(st.entries):
+                raise TypeMismatchError(f"{_joints_text(operand)} has {counted(len(st.entries), 'joint')}, "
+                                        f"counted from 1: there is no joint {n}", index.span)
+            return checked, T.scalar(st.entries[n - 1])
+        dims = set(st.entries)
+        return checked, T.scalar(dims.pop() if len(dims) == 1 else ANY)
 
     def _binary(self, e: ast.Binary, scope: Scope, ctx: Context) -> tuple[ast.Expr, SType]:
         left, lt = self._expr(e.left, scope, ctx)

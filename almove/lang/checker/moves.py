@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import enum
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 from ...errors import ClauseError, Span
 from ...planning.choices import CARTESIAN_PROFILES, Profile, Solver
 from ...values.dimension import DIMENSIONLESS, LENGTH, TIME
 from .. import ast
+from ..arms import ModelInfo
 from ..types import Kind
 from .scope import Context, Scope, Variable
 from .words import suggest
@@ -54,6 +55,15 @@ def _or(words: list[str]) -> str:
     return ", ".join(words[:-1]) + " or " + words[-1] if len(words) > 1 else "".join(words)
 
 
+@dataclass(frozen=True)
+class Mover:
+    """What a move moves: an arm (``info``, its model, is None for a procedure's arm parameter,
+    whose model is known when the program runs) or a part affixed to an arm (``part``)."""
+
+    info: ModelInfo | None
+    part: bool = False
+
+
 class MoveClauses:
     """``move``: the mover, its path points, and its clauses, each alone and together."""
 
@@ -62,9 +72,9 @@ class MoveClauses:
         if isinstance(var, Variable) and var.kind is Kind.FRAME and not var.constant:
             # `move PART to F`: the arm the part is affixed to moves so that the part arrives at F;
             # which arm that is is known when it runs. `here` is then the part's frame.
-            arm = Variable(Kind.ARM, None, arm=None)
+            arm = Mover(None, part=True)
         else:
-            arm = self._arm(s.mover, scope)
+            arm = Mover(self._arm(s.mover, scope).arm)
         inner = Context(ctx.procedure, ctx.in_monitor, moving=arm)
         target = self._path_point(s.target, scope, inner, arm, "the target")
         vias = []
@@ -112,43 +122,41 @@ class MoveClauses:
             raise ClauseError(f"'{word} {name.name}' takes {allowed}, not '{relation.value}'", span)
         return clause
 
-    def _path_point(self, e: ast.Expr, scope: Scope, ctx: Context, arm: Variable, what: str) -> ast.Expr:
-        if isinstance(e, ast.Construct) and e.type is ast.TypeName.JOINTS and arm.arm is not None:
-            return self._per_joint(e, scope, ctx, arm.arm.joint_dims, what, joints_only=True)
+    def _path_point(self, e: ast.Expr, scope: Scope, ctx: Context, arm: Mover, what: str) -> ast.Expr:
+        if isinstance(e, ast.Construct) and e.type is ast.TypeName.JOINTS and not arm.part:
+            return self._per_joint(e, scope, ctx, arm.info, 0, what, joints_only=True)
         value, st = self._expr(e, scope, ctx)
-        kinds = (Kind.FRAME, Kind.VECTOR, Kind.JOINTS) if arm.arm is not None else (Kind.FRAME, Kind.VECTOR)
+        kinds = (Kind.FRAME, Kind.VECTOR) if arm.part else (Kind.FRAME, Kind.VECTOR, Kind.JOINTS)
         self._expect_kind(value, st, kinds, what,
                           hint="a frame (a tool pose), a vector (a position) or joints(...)")
         if st.kind is Kind.VECTOR:
             value = self._agree(value, st, LENGTH, f"{what}, a position,")
         if st.kind is Kind.JOINTS:
-            value = self._joints_value(value, st, arm.arm.joint_dims, what)
+            value = self._joints_value(value, st, arm.info, 0, what)
         return value
 
-    def _where_value(self, where: Where, e: ast.Expr, scope: Scope, ctx: Context, arm: Variable) -> ast.Expr:
+    def _where_value(self, where: Where, e: ast.Expr, scope: Scope, ctx: Context, arm: Mover) -> ast.Expr:
         if where is Where.DURATION:
             value, st = self._expr(e, scope, ctx)
             return self._require(value, st, Kind.SCALAR, TIME, "where duration")
         if isinstance(e, ast.Construct) and e.type is ast.TypeName.JOINTS:
-            if arm.arm is None:
+            if arm.part:
                 raise ClauseError("joint rates belong to an arm: move the arm rather than the part", e.span)
-            return self._per_joint(e, scope, ctx, tuple(d / TIME for d in arm.arm.joint_dims),
-                                   "where velocity", joints_only=True)
+            return self._per_joint(e, scope, ctx, arm.info, 1, "where velocity", joints_only=True)
         value, st = self._expr(e, scope, ctx)
         self._expect_kind(value, st, (Kind.VECTOR, Kind.JOINTS), "where velocity",
                           hint="a Cartesian velocity, e.g. vector(0, 0.1, 0)*m/seconds, or joints(...) of rates")
         if st.kind is Kind.VECTOR:
             value = self._agree(value, st, LENGTH / TIME, "where velocity")
-        if st.kind is Kind.JOINTS and arm.arm is not None:
-            value = self._joints_value(value, st, tuple(d / TIME for d in arm.arm.joint_dims), "where velocity")
+        if st.kind is Kind.JOINTS and not arm.part:
+            value = self._joints_value(value, st, arm.info, 1, "where velocity")
         return value
 
-    def _with_value(self, clause: With, e: ast.Expr, scope: Scope, ctx: Context, arm: Variable) -> ast.Expr:
+    def _with_value(self, clause: With, e: ast.Expr, scope: Scope, ctx: Context, arm: Mover) -> ast.Expr:
         name = clause.value
-        if arm.arm is None and clause in (With.VELOCITY, With.ACCELERATION):
+        if arm.part and clause in (With.VELOCITY, With.ACCELERATION):
             raise ClauseError(f"'with {name}' bounds an arm's joints: move the arm rather than the part",
                               e.span)
-        dims = arm.arm.joint_dims if arm.arm is not None else ()
         match clause:
             case With.PROFILE | With.SOLVER:
                 allowed = [c.value for c in CHOICES[clause]]
@@ -157,9 +165,9 @@ class MoveClauses:
                                       hint=suggest(e.name, allowed, "") if isinstance(e, ast.Name) else None)
                 return e
             case With.VELOCITY:
-                return self._per_joint(e, scope, ctx, tuple(d / TIME for d in dims), "with velocity")
+                return self._per_joint(e, scope, ctx, arm.info, 1, "with velocity")
             case With.ACCELERATION:
-                return self._per_joint(e, scope, ctx, tuple(d / TIME**2 for d in dims), "with acceleration")
+                return self._per_joint(e, scope, ctx, arm.info, 2, "with acceleration")
         value, st = self._expr(e, scope, ctx)
         match clause:
             case With.DURATION:

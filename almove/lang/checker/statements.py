@@ -261,7 +261,8 @@ class Statements:
             if kind in T.DIMENSIONED and dim is None:
                 dim = ANY
             params.append(SType(kind, dim))
-            self._declare_symbol(p.name, Variable(kind, dim, p.name.span), inner)
+            # An arm parameter's model is known when the procedure is called [ext].
+            self._declare_symbol(p.name, Variable(kind, dim, p.name.span, constant=kind is Kind.ARM), inner)
         result = None
         if s.result is not None:
             kind = KIND_OF_TYPE[s.result.type]
@@ -278,7 +279,13 @@ class Statements:
                                     f"not {len(args)}", span)
         checked = []
         for arg, param, decl in zip(args, proc.params, proc.decl.params):
+            if param.kind is Kind.ARM and isinstance(arg, ast.Name) and self._is_arm(ast.Ident(arg.name), scope):
+                checked.append(arg)  # the arm itself, not its tool frame
+                continue
             arg, st = self._expr(arg, scope, ctx)
+            if param.kind is Kind.ARM:
+                raise TypeMismatchError(f"'{decl.name.name}' of '{name.name}' is an arm, so it takes the name "
+                                        f"of an arm, not {st.describe()}", arg.span, hint="for example barm")
             if st.kind is not param.kind:
                 raise TypeMismatchError(f"'{decl.name.name}' of '{name.name}' is a {param.kind.value}, "
                                         f"not {st.describe()}", arg.span)
