@@ -13,8 +13,8 @@ must agree.
 
 One room per job, each a part of :class:`Checker`: :mod:`.scope` (symbols, scopes, declaring
 and looking up names), :mod:`.statements`, :mod:`.moves` (the move statement and its clauses),
-:mod:`.arm_decls` (arm declarations, values per joint), :mod:`.dimensions`,
-:mod:`.expressions` and :mod:`.builtins`; :mod:`.words` words the hints.
+:mod:`.arm_decls` (arm declarations, read by :mod:`almove.lang.arms`, and values per joint),
+:mod:`.dimensions`, :mod:`.expressions` and :mod:`.builtins`; :mod:`.words` words the hints.
 """
 
 from __future__ import annotations

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from ...errors import ClauseError, NameResolutionError, Span, TypeMismatchError
 from ...values.dimension import DIMENSION_WORDS, DIMENSIONLESS, LENGTH, TIME, Dimension
@@ -14,6 +15,9 @@ from .. import types as T
 from ..types import KIND_OF_TYPE, Kind, SType
 from .builtins import BUILTIN_FUNCTIONS
 from .words import WORDS, suggest
+
+if TYPE_CHECKING:
+    from .moves import Mover
 
 
 @dataclass
@@ -118,7 +122,7 @@ class Context:
 
     procedure: Procedure | None = None
     in_monitor: bool = False
-    moving: Variable | None = None
+    moving: Mover | None = None
 
 
 class Names:
