@@ -10,6 +10,7 @@ how to fix it. Library code raises; only the command line and the REPL render (s
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import Enum
 
 EXIT_OK = 0
 EXIT_USAGE = 2
@@ -146,21 +147,19 @@ class IKError(ExecutionError):
     """No joint configuration inside the limits puts the tool at the target."""
 
     def __init__(self, message: str, span: Span | None = None, hint: str | None = None, *,
-                 target=None, residual: tuple[float, float] | None = None):
+                 target=None, residual: tuple[float, float] | None = None, reason: str = ""):
         super().__init__(message, span, hint)
         self.target = target
         self.residual = residual
-        self.reason = ""
+        self.reason = reason  # why, without the target: "the target is out of reach", ...
 
     @classmethod
     def for_target(cls, arm: str, position, residual: tuple[float, float], reason: str) -> IKError:
         x, y, z = (float(c) for c in position)
         message = (f"{arm} cannot reach the target at [{x:.6g}, {y:.6g}, {z:.6g}] m: {reason} "
                    f"(residual {residual[0]:.3g} m, {residual[1]:.3g} rad)")
-        error = cls(message, target=position, residual=residual,
-                    hint="check that the target is within the arm's reach and joint limits")
-        error.reason = reason
-        return error
+        return cls(message, target=position, residual=residual, reason=reason,
+                   hint="check that the target is within the arm's reach and joint limits")
 
 
 class JointLimitError(ExecutionError):
@@ -177,15 +176,35 @@ class PlanningError(ExecutionError):
     blend acceleration too small for the segment times, ...)."""
 
 
+class Quantity(Enum):
+    """What a limit bounds."""
+
+    POSITION = "position"
+    VELOCITY = "velocity"
+    ACCELERATION = "acceleration"
+    OPENING = "opening"  # of a hand
+
+    @property
+    def per(self) -> str:
+        """What the joint's unit is divided by for this quantity: '', '/s' or '/s^2'."""
+        return {Quantity.VELOCITY: "/s", Quantity.ACCELERATION: "/s^2"}.get(self, "")
+
+    @property
+    def with_article(self) -> str:
+        """'a velocity', 'an acceleration', ..."""
+        return ("an " if self.value[0] in "aeiou" else "a ") + self.value
+
+
 class LimitError(ExecutionError):
     """A motion would break a joint's position, velocity or acceleration limit."""
 
     def __init__(self, message: str, span: Span | None = None, hint: str | None = None, *,
                  joint: int | None = None, time: float | None = None, value: float | None = None,
-                 bound: float | None = None, quantity: str = ""):
+                 bound: float | None = None, quantity: Quantity | None = None,
+                 suggestion: float | None = None):
         super().__init__(message, span, hint)
         self.joint, self.time, self.value, self.bound, self.quantity = joint, time, value, bound, quantity
-        self.suggestion: float | None = None  # [s] a duration that fits, when one is suggested
+        self.suggestion = suggestion  # [s] a duration that fits, when one is suggested
 
 
 class CartesianUnreachable(ExecutionError):

@@ -1,8 +1,7 @@
 """The program's timeline: what each arm and hand did when, sampled at the path-update rate.
 
-Motions are sampled as they execute (t0, t0 + 1/rate, ..., and the exact end), and every sample
-is checked against the arm's position, velocity and acceleration limits (a value within a
-relative 1e-9 of its bound is within it). At the end of a run the samples of all motions,
+Motions are sampled as they execute (t0, t0 + 1/rate, ..., and the exact end; see
+:mod:`~almove.execution.executor`). At the end of a run the samples of all motions,
 pauses and hand moves are merged onto one time axis: every arm has a row at every time (held
 still where it was not moving), and where one motion ends and the next begins there is one row,
 holding the state of the motion that starts.
@@ -14,10 +13,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import LimitError, Span
 from ..planning.plan import SAMPLE_TOLERANCE, Motion, samples
 
-LIMIT_RTOL = 1e-9
 MERGE_TOLERANCE = SAMPLE_TOLERANCE  # [s]: sample times closer than this are one time
 
 
@@ -84,25 +81,3 @@ class ArmTimeline:
         for h, a, b in zip(self.hand_moves, starts, [*starts[1:], n]):
             hand[a:b] = h.at(t[a:b])  # held at its end until the next hand move begins
         return q, qd, qdd, hand
-
-
-def check_samples(arm: str, motion: Motion, times: np.ndarray, q: np.ndarray, qd: np.ndarray,
-                  qdd: np.ndarray, qmin, qmax, vmax, amax, units: tuple[str, ...],
-                  span: Span | None) -> None:
-    """Every sample within the arm's limits, or a LimitError naming the first that is not."""
-    span_q = np.maximum(1.0, np.abs(qmax - qmin))
-    checks = (
-        ("position", q > qmax + LIMIT_RTOL * span_q, q, qmax, ""),
-        ("position", q < qmin - LIMIT_RTOL * span_q, q, qmin, ""),
-        ("velocity", np.abs(qd) > vmax * (1 + LIMIT_RTOL), qd, vmax, "/s"),
-        ("acceleration", np.abs(qdd) > amax * (1 + LIMIT_RTOL), qdd, amax, "/s^2"),
-    )
-    for quantity, bad, values, bounds, per in checks:
-        if bad.any():
-            i, j = np.argwhere(bad)[0]
-            unit = units[j]
-            article = "an" if quantity[0] in "aeiou" else "a"
-            raise LimitError(f"joint {j + 1} of {arm} reaches {article} {quantity} of {values[i, j]:.6g} {unit}{per} "
-                             f"at t = {times[i]:.6g} s, beyond its limit of {bounds[j]:.6g} {unit}{per}",
-                             span, joint=int(j), time=float(times[i]), value=float(values[i, j]),
-                             bound=float(bounds[j]), quantity=quantity)

@@ -12,28 +12,46 @@ from dataclasses import dataclass, replace
 from functools import cached_property
 
 import numpy as np
+import pinocchio as pin
 
+from ..kinematics.ik import rotation_vectors
 from .timeline import MERGE_TOLERANCE, ArmTimeline
+
+#: q (N, dof) -> the tool's rotations (N, 3, 3) and positions (N, 3) in the station
+ToolPoses = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
 
 
 @dataclass(frozen=True, eq=False)
 class Trajectory:
-    """``t`` (N,) [s]; ``q``, ``qd``, ``qdd`` (N, dof) [rad or m, /s, /s^2]; ``tool`` (N, 3) the
-    tool point in the station [m]; ``hand`` (N,) the hand's opening [m]."""
+    """``t`` (N,) [s]; ``q``, ``qd``, ``qdd`` (N, dof) [rad or m, /s, /s^2]; ``hand`` (N,) the
+    hand's opening [m]; the tool's pose in the station at every sample, by forward kinematics
+    on first use: ``tool`` (N, 3) its point [m], ``tool_rotation`` (N, 3) its orientation as a
+    rotation vector [rad] (the axis times the angle, the angle in [0, pi])."""
 
     t: np.ndarray
     q: np.ndarray
     qd: np.ndarray
     qdd: np.ndarray
     hand: np.ndarray
-    tool_points: Callable[[np.ndarray], np.ndarray] | None = None  # q (N, dof) -> (N, 3)
+    tool_poses: ToolPoses | None = None
 
     @cached_property
+    def _pose(self) -> tuple[np.ndarray, np.ndarray]:
+        if self.tool_poses is None:
+            return np.zeros((len(self.t), 3)), np.zeros((len(self.t), 3))
+        rots, points = self.tool_poses(self.q)
+        turns = rotation_vectors(rots)
+        for i in np.flatnonzero(~np.all(np.isfinite(turns), axis=1)):  # half turns: Pinocchio's log
+            turns[i] = pin.log3(rots[i])
+        return turns, points
+
+    @property
     def tool(self) -> np.ndarray:
-        """The tool point at every sample, by forward kinematics on first use."""
-        if self.tool_points is None:
-            return np.zeros((len(self.t), 3))
-        return self.tool_points(self.q)
+        return self._pose[1]
+
+    @property
+    def tool_rotation(self) -> np.ndarray:
+        return self._pose[0]
 
     def __len__(self) -> int:
         return len(self.t)
@@ -41,9 +59,9 @@ class Trajectory:
     def slice(self, start: int, stop: int) -> Trajectory:
         """Samples start..stop-1."""
         part = Trajectory(self.t[start:stop], self.q[start:stop], self.qd[start:stop], self.qdd[start:stop],
-                          self.hand[start:stop], self.tool_points)
-        if "tool" in self.__dict__:
-            part.__dict__["tool"] = self.tool[start:stop]
+                          self.hand[start:stop], self.tool_poses)
+        if "_pose" in self.__dict__:
+            part.__dict__["_pose"] = tuple(v[start:stop] for v in self._pose)
         return part
 
 
@@ -60,13 +78,9 @@ def merge_times(groups: Iterable[np.ndarray]) -> np.ndarray:
     return t[keep]
 
 
-def assemble(timeline: ArmTimeline, times: np.ndarray,
-             tool_points: Callable[[np.ndarray], np.ndarray]) -> Trajectory:
+def assemble(timeline: ArmTimeline, times: np.ndarray, tool_poses: ToolPoses) -> Trajectory:
     q, qd, qdd, hand = timeline.state(times)
-    return Trajectory(times, q, qd, qdd, hand, tool_points)
-
-
-ToolPoints = Callable[[np.ndarray], np.ndarray]
+    return Trajectory(times, q, qd, qdd, hand, tool_poses)
 
 
 class Recording(Mapping):
@@ -74,7 +88,7 @@ class Recording(Mapping):
     time axis ``t``, sampled on first access. ``blocks(n)`` yields the same samples n times at
     a time, without keeping them."""
 
-    def __init__(self, t: np.ndarray, arms: dict[str, tuple[ArmTimeline, ToolPoints]]):
+    def __init__(self, t: np.ndarray, arms: dict[str, tuple[ArmTimeline, ToolPoses]]):
         # The timelines as they are now: a session that goes on running does not change them.
         self.t = t
         self._arms = {name: (replace(tl, motions=list(tl.motions), hand_moves=list(tl.hand_moves)), tool)

@@ -1,9 +1,12 @@
-"""AL's affixment: frames that move together (LANGUAGE.md section 4).
+"""AL's affixment: frames that move together (docs/language.md, section 7).
 
 ``affix A to B`` records A's pose relative to B. When B changes, A follows: A = B * rel. A
 ``rigid`` affixment works both ways: when A changes, B follows (B = A * inv(rel)). When a
 non-rigid part is assigned directly, it stays affixed at its new relative pose. A change
 spreads along every affixment exactly once, so chains (C on B on A) move as one.
+
+The nodes are :class:`Cell`\ s: variables, and each arm's tool (:class:`ToolNode`, whose value
+is the tool frame), so that a part affixed to an arm is one more link of the forest.
 """
 
 from __future__ import annotations
@@ -25,6 +28,17 @@ class Cell:
 
     def __repr__(self) -> str:
         return f"Cell({self.name!r}, {self.value!r})"
+
+
+class ToolNode(Cell):
+    """An arm's tool as a node of the affixment forest, named as the arm: its value is the tool
+    frame in the station, set whenever the arm moves; ``arm`` is the arm (any object)."""
+
+    __slots__ = ("arm",)
+
+    def __init__(self, name: str, arm: object):
+        super().__init__(name, None)
+        self.arm = arm
 
 
 @dataclass
@@ -74,8 +88,16 @@ class Affixments:
 
     def forget(self, cells: list[Cell]) -> None:
         """Drop the affixments of variables whose block has ended."""
-        gone = set(map(id, cells))
-        self._links = [l for l in self._links if id(l.part) not in gone and id(l.base) not in gone]
+        gone = set(cells)
+        self._links = [l for l in self._links if l.part not in gone and l.base not in gone]
+
+    def holder(self, part: Cell) -> tuple[Cell, Trans] | None:
+        """What ``part`` is affixed to, and its pose relative to that; None if it is free."""
+        return next(((l.base, l.rel) for l in self._links if l.part is part), None)
+
+    def carried_by(self, base: Cell) -> list[tuple[Cell, Trans]]:
+        """The parts affixed to ``base`` directly, with their poses relative to it."""
+        return [(l.part, l.rel) for l in self._links if l.base is base]
 
     def assign(self, cell: Cell, value: Frame) -> None:
         """Set a frame variable and move everything affixed to it."""
@@ -113,6 +135,6 @@ class Affixments:
             cell = frontier.pop()
             if cell is b:
                 return True
-            seen.add(id(cell))
-            frontier.extend(l.base for l in self._links if l.part is cell and id(l.base) not in seen)
+            seen.add(cell)
+            frontier.extend(l.base for l in self._links if l.part is cell and l.base not in seen)
         return False

@@ -9,12 +9,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import JointLimitError
+from ..errors import JointLimitError, Span
 from ..kinematics.ik import InverseKinematics
 from ..kinematics.model import ArmModel, Kinematics
 from ..values.dimension import TIME
 from ..values.operations import compose
 from ..values.quantities import STATION, Frame, Joints, Scalar
+from .affixment import ToolNode
 from .models import joint_dimensions
 
 
@@ -37,6 +38,8 @@ class Arm:
         self._ik: InverseKinematics | None = None
         if self.q is None:
             self.q = self.model.home.copy()
+        #: The tool in the affixment forest: what is affixed to it moves with the arm.
+        self.node = ToolNode(self.name, self)
 
     @property
     def ik(self) -> InverseKinematics:
@@ -57,7 +60,8 @@ class Arm:
         dims = joint_dimensions(self.model.joint_types)
         return Joints(tuple(Scalar(float(v), d) for v, d in zip(self.q, dims)))
 
-    def check_within_limits(self, q: np.ndarray, what: str) -> None:
+    def check_within_limits(self, q: np.ndarray, what: str, span: Span | None = None) -> None:
+        """A JointLimitError (at ``span``) if q is outside the arm's joint limits."""
         inside = self.model.within_limits(q)
         for j in np.flatnonzero(~inside):
             unit = self.model.unit_of(j)
@@ -66,7 +70,7 @@ class Arm:
             raise JointLimitError(
                 f"{what}: joint {j + 1} of {self.name} is {q[j]:.9g} {unit}, "
                 f"{'below its lower' if low else 'above its upper'} limit {bound:.9g} {unit}",
-                joint=int(j), value=float(q[j]), bound=float(bound),
+                span, joint=int(j), value=float(q[j]), bound=float(bound),
                 hint=f"the limits of joint {j + 1} are [{self.model.qmin[j]:.9g}, "
                      f"{self.model.qmax[j]:.9g}] {unit}")
 

@@ -9,21 +9,21 @@ waits, nothing can signal any more: that is a :class:`~almove.errors.DeadlockErr
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Generator
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from ..errors import (AbortError, AffixmentError, ArithmeticFault, ArmParameterError, DeadlockError, ExecutionError,
-                      JointLimitError, LimitError, PlanningError, RuntimeDimensionError, SampleLimitError, Span,
+                      JointLimitError, LimitError, PlanningError, Quantity, RuntimeDimensionError, Span,
                       StepLimitError, UninitializedError)
-from ..execution.timeline import ArmTimeline, HandMove, check_samples
-from ..execution.trajectory import Recording, merge_times
+from ..execution.executor import ArmState, SampleBudget, execute
+from ..execution.timeline import ArmTimeline, HandMove
+from ..execution.trajectory import Recording
 from ..lang import ast
 from ..planning.cartesian import plan_cartesian_motion
 from ..planning.joint import plan_joint_motion
-from ..planning.plan import Motion, Segment, sample_times
+from ..planning.plan import Motion
 from ..planning.request import Relation, duration_problem
 from ..values import operations as ops
 from ..values.dimension import DIMENSIONLESS, LENGTH, TIME
@@ -31,16 +31,11 @@ from ..values.format import format_value
 from ..values.quantities import (NILROT, NILTRANS, STATION, DimensionFault, Event, Frame, Joints,
                                  Scalar, Trans, ValueFault, Vector)
 from ..values.units import UNIT_WORDS
-from .affixment import Affixments, AffixmentFault, Cell
+from .affixment import Affixments, AffixmentFault, Cell, ToolNode
 from .arms import Arm, HandRef
 from . import DEFAULT_MAX_STEPS
 from .models import ModelCatalog
 from .motion import cartesian_request, request as motion_request
-
-#: The samples a session records in all (motions, pauses and hand movements at the path-update
-#: rate): about 200 bytes each per arm, so a run stays within a few gigabytes of memory.
-MAX_SAMPLES = 10_000_000
-
 
 @dataclass
 class Blocked:
@@ -96,11 +91,6 @@ class _Stop(Exception):
 HAND_SPEED = 0.1  # [m/s]: how fast hands open and close
 
 
-def _count(n: float) -> str:
-    """A number of samples: with thousands separators, or in scientific notation when huge."""
-    return f"{n:,.0f}" if n < 1e15 else f"{n:.3g}"
-
-
 def _summary(motion: Motion, arm: Arm) -> str:
     segments = len(motion.segments)
     text = (f"move {arm.name} (line {motion.line}): {motion.space.value} space, {motion.profile.value}, "
@@ -108,22 +98,10 @@ def _summary(motion: Motion, arm: Arm) -> str:
     return text + "".join(f"; {n}" for n in motion.notes)
 
 
-def _tool_points(arm: Arm, qs: np.ndarray) -> np.ndarray:
-    local = arm.kin.tool_positions(qs)
-    return local @ arm.base.rot.T + arm.base.pos
-
-
-def truncate(motion: Motion, t_stop: float) -> Motion:
-    """The motion up to ``t_stop``, after which the arm holds still (an ideal stop)."""
-    kept = []
-    for seg in motion.segments:
-        if seg.t0 >= t_stop and kept:
-            break
-        if seg.t1 > t_stop:
-            seg = replace(seg, duration=t_stop - seg.t0)
-        kept.append(seg)
-    return replace(motion, duration=t_stop - motion.t0, segments=tuple(kept), target=None,
-                   notes=motion.notes + (f"stopped by a monitor at t = {t_stop:.3f} s",))
+def _tool_poses(arm: Arm, qs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The tool's rotations and points in the station for each row of ``qs``."""
+    rots, points = arm.kin.tool_poses(qs)
+    return np.matmul(arm.base.rot, rots), points @ arm.base.rot.T + arm.base.pos
 
 
 class _Return(Exception):
@@ -202,21 +180,27 @@ class Interpreter:
         self.globals = Env(prelude)
         self.affixments = Affixments()
         self.thread = Thread()
-        self.rate = 100.0  # [Hz], the path-update rate
         self.sampling = True  # False: plan only (almove plan)
         self.report: Callable[[str], None] | None = None  # receives one summary line per motion
         self.progress: Callable[[float, int], None] | None = None  # (clock [s], motions so far)
         self.arms: dict[str, Arm] = {}  # in the order they came to exist
         self.timelines: dict[str, ArmTimeline] = {}
-        self.sample_groups: list[np.ndarray] = [np.zeros(1)]
-        self.samples = 1  # in sample_groups, or that they would hold when only planning
+        self.budget = SampleBudget(100.0)  # the samples of the run, at the path-update rate [Hz]
         self.motions: list[Motion] = []
         # What is being moved, innermost last: (arm, the part's pose on its tool or None).
         # `here` is the tool frame, or the part's frame for `move PART to F`.
         self._here: list[tuple[Arm, Trans | None]] = []
         self._clock = 0.0  # what `now` reads: the clock of the statement (or sample) being run
         self.current: Span | None = None  # the span of the statement being run
-        self._carried: dict[int, tuple[Arm, Trans, Cell]] = {}  # parts affixed to arms, by cell
+
+    @property
+    def rate(self) -> float:
+        """The path-update rate [Hz]."""
+        return self.budget.rate
+
+    @rate.setter
+    def rate(self, hz: float) -> None:
+        self.budget.rate = hz
 
     # -- entry point
     def run(self, program: ast.Program) -> None:
@@ -273,9 +257,9 @@ class Interpreter:
                 problem = duration_problem(seconds, "a pause")
                 if problem is not None:
                     raise ArithmeticFault(problem[0], duration.span, hint=problem[1])
-                self._count_samples(seconds, "this pause", s.span)
+                self.budget.reserve(seconds, "this pause", s.span)
                 if self.sampling:
-                    self.sample_groups.append(sample_times(thread.clock, seconds, self.rate))
+                    self.budget.record_span(thread.clock, seconds)
                 thread.clock += seconds
                 yield ADVANCED
             case ast.Move():
@@ -307,14 +291,9 @@ class Interpreter:
                     raise AffixmentError(str(e), s.span) from None
             case ast.Unfix(part, base):
                 base_value = self._value(env, base.name, base.span)
-                if isinstance(base_value, Arm):
-                    cell = self._cell(env, part)
-                    if self._carried.get(id(cell), (None,))[0] is not base_value:
-                        raise AffixmentError(f"'{part.name}' is not affixed to '{base.name}'", s.span)
-                    del self._carried[id(cell)]
-                    return
+                holder = base_value.node if isinstance(base_value, Arm) else self._cell(env, base)
                 try:
-                    self.affixments.unfix(self._cell(env, part), self._cell(env, base))
+                    self.affixments.unfix(self._cell(env, part), holder)
                 except AffixmentFault as e:
                     raise AffixmentError(str(e), s.span) from None
             case ast.If(condition, then, otherwise):
@@ -358,39 +337,37 @@ class Interpreter:
         return self.timelines[arm.name]
 
     def _affix_to_arm(self, cell: Cell, arm: Arm, at, span) -> None:
-        """A part carried by an arm's tool: it follows every motion of the arm."""
-        tool = arm.tool_frame()
-        if at is None:
-            if cell.value is None:
-                raise AffixmentError(f"'{cell.name}' has no value yet; give its pose with 'at'", span)
-            rel = Trans(*ops.compose(ops.inverse(tool), cell.value))
-        else:
-            rel = at
-        self._carried[id(cell)] = (arm, rel, cell)
-        self._assign_cell(cell, Frame(*ops.compose(tool, rel)))
+        """A part carried by an arm's tool: it follows every motion of the arm. A part that
+        another arm holds changes hands."""
+        held = self.affixments.holder(cell)
+        if held is not None and isinstance(held[0], ToolNode):
+            self.affixments.unfix(cell, held[0])
+        arm.node.value = arm.tool_frame()
+        try:
+            self.affixments.affix(cell, arm.node, at, rigid=False)
+        except AffixmentFault as e:
+            raise AffixmentError(str(e), span) from None
 
     def _carry(self, arm: Arm) -> None:
         """Move the parts an arm carries to where its tool now is."""
-        tool = None
-        for carrier, rel, cell in list(self._carried.values()):
-            if carrier is arm:
-                tool = tool or arm.tool_frame()
-                self._assign_cell(cell, Frame(*ops.compose(tool, rel)))
+        if self.affixments.carried_by(arm.node):
+            self.affixments.assign(arm.node, arm.tool_frame())
 
-    def _assign_cell(self, cell: Cell, value: Frame) -> None:
-        self.affixments.assign(cell, value)
+    def carried(self) -> list[tuple[Arm, str, Trans]]:
+        """Every part an arm carries now: (the arm, the part's name, its pose on the tool)."""
+        return [(arm, part.name, rel) for arm in self.arms.values()
+                for part, rel in self.affixments.carried_by(arm.node)]
 
     def _mover(self, s: ast.Move, env: Env) -> tuple[Arm, Trans | None]:
         """The arm a move moves, and for `move PART to F` the part's pose on the tool."""
         value = self._value(env, s.mover.name, s.mover.span)
         if isinstance(value, Arm):
             return value, None
-        cell = self._cell(env, s.mover)
-        carried = self._carried.get(id(cell))
-        if carried is None:
+        held = self.affixments.holder(self._cell(env, s.mover))
+        if held is None or not isinstance(held[0], ToolNode):
             raise AffixmentError(f"'{s.mover.name}' is not affixed to an arm, so nothing can move it", s.mover.span,
                                  hint=f"affix it first: `affix {s.mover.name} to barm;`")
-        return carried[0], carried[1]
+        return held[0].arm, held[1]
 
     def _move(self, s: ast.Move, env: Env, thread: Thread) -> Generator[Blocked | Advanced]:
         arm, part = self._mover(s, env)
@@ -413,16 +390,18 @@ class Interpreter:
         if cartesian:
             if opts.duration.relation in (Relation.EQ, Relation.GE):
                 # The planner samples the path: refuse a duration too long for that before it starts.
-                self._count_samples(opts.duration.value, "this motion", s.span, commit=False)
+                self.budget.reserve(opts.duration.value, "this motion", s.span, commit=False)
             # The planner samples the path: a duration too long for the run is refused before.
-            req = replace(req, budget=lambda seconds: self._count_samples(seconds, "this motion", s.span,
-                                                                            commit=False))
+            req = replace(req, budget=lambda seconds: self.budget.reserve(seconds, "this motion", s.span,
+                                                                          commit=False))
             motion, _ = plan_cartesian_motion(req, arm.ik, arm.kin, arm.base, arm.model.task_space.rows)
         else:
             motion = plan_joint_motion(req)
-        self._count_samples(motion.duration, "this motion", s.span)
+        self.budget.reserve(motion.duration, "this motion", s.span)
         if self.sampling:
-            motion = self._execute(motion, arm, opts, env, s)
+            monitor = self._monitor(opts.monitors, arm, env) if opts.monitors else None
+            motion, times = execute(motion, arm.name, arm.model, self.rate, s.span, monitor)
+            self.budget.record(times)
         timeline.motions.append(motion)
         self.motions.append(motion)
         arm.q = motion.end.copy()
@@ -434,95 +413,56 @@ class Interpreter:
         thread.clock = motion.t1
         yield ADVANCED
 
-    def _execute(self, motion: Motion, arm: Arm, opts, env: Env, s: ast.Move) -> Motion:
-        """Sample the motion, check every sample against the arm's limits, run its monitors;
-        a monitor's ``stop`` ends the motion at that sample.
+    def _monitor(self, monitors, arm: Arm, env: Env) -> Callable[[ArmState], bool]:
+        """The check :func:`~almove.execution.executor.execute` runs at every sample: the
+        monitors' conditions evaluated with the arm (its carried parts, `here` and `now`) at
+        that sample, and the action of each that holds; True when one of them stops the motion."""
 
-        A joint-space motion's limits were checked when it was planned, on the exact extremes
-        of its polynomials (between samples too), so it is sampled here only for monitors."""
-        times = sample_times(motion.t0, motion.duration, self.rate)
-        closed_form = all(isinstance(seg, Segment) for seg in motion.segments)
-        if closed_form and not opts.monitors:
-            self.sample_groups.append(times)
-            return motion
-        q, qd, qdd = motion.at(times)
-        model = arm.model
-        if not closed_form:
-            check_samples(arm.name, motion, times, q, qd, qdd, model.qmin, model.qmax, model.vmax, model.amax,
-                          tuple(model.unit_of(j) for j in range(model.dof)), s.span)
-        if opts.monitors:
-            stop_at = self._monitor(opts.monitors, arm, times, q, qd, qdd, env)
-            if stop_at is not None:
-                motion = truncate(motion, times[stop_at])
-                times = times[:stop_at + 1]
-        self.sample_groups.append(times)
-        return motion
-
-    def _monitor(self, monitors, arm: Arm, times: np.ndarray, q: np.ndarray, qd: np.ndarray,
-                 qdd: np.ndarray, env: Env) -> int | None:
-        """Run the monitors at every sample, the arm (and `now`) at that sample."""
-        saved = arm.q, arm.qd, arm.qdd, self._clock
-        self._here.append((arm, None))
-        try:
-            for i in range(len(times)):
-                arm.q, arm.qd, arm.qdd, self._clock = q[i], qd[i], qdd[i], float(times[i])
-                self._carry(arm)  # parts on the tool are where the sample puts them
+        def at_sample(state: ArmState) -> bool:
+            saved = arm.q, arm.qd, arm.qdd, self._clock
+            arm.q, arm.qd, arm.qdd, self._clock = state.q, state.qd, state.qdd, state.t
+            self._here.append((arm, None))
+            self._carry(arm)  # parts on the tool are where the sample puts them
+            try:
                 for monitor in monitors:
                     if self._eval(monitor.condition, env):
                         try:
-                            for item in self._stmts((monitor.action,), env, Thread(times[i])):
+                            for item in self._stmts((monitor.action,), env, Thread(state.t)):
                                 if isinstance(item, Blocked):
                                     raise _deadlock(item)
                         except _Stop:
-                            return i
-        finally:
-            arm.q, arm.qd, arm.qdd, self._clock = saved
-            self._carry(arm)
-            self._here.pop()
-        return None
+                            return True
+                return False
+            finally:
+                arm.q, arm.qd, arm.qdd, self._clock = saved
+                self._here.pop()
+                self._carry(arm)
+
+        return at_sample
 
     def _hand(self, s: ast.Stmt, arm: Arm, width: float, thread: Thread) -> Generator[Blocked | Advanced]:
         if not (0.0 <= width <= arm.model.hand_max * (1 + 1e-9)):
             raise LimitError(f"the hand of {arm.name} opens from 0 to {arm.model.hand_max:.6g} m, not to "
                              f"{width:.6g} m", s.span, value=width, bound=arm.model.hand_max,
-                             quantity="opening", hint="give the arm a larger hand_max in its declaration")
+                             quantity=Quantity.OPENING, hint="give the arm a larger hand_max in its declaration")
         timeline = self._timeline(arm)
         duration = abs(width - arm.hand) / HAND_SPEED
-        self._count_samples(duration, "this hand movement", s.span)
+        self.budget.reserve(duration, "this hand movement", s.span)
         move = HandMove(thread.clock, duration, arm.hand, width)
         timeline.hand_moves.append(move)
         if self.sampling:
-            self.sample_groups.append(sample_times(thread.clock, duration, self.rate))
+            self.budget.record_span(thread.clock, duration)
         arm.hand = width
         thread.clock += duration
         yield ADVANCED
 
-    def _count_samples(self, duration: float, what: str, span: Span | None, commit: bool = True) -> None:
-        """Count the samples of a motion, pause or hand movement of ``duration`` [s] at the
-        path-update rate before any is made; more than MAX_SAMPLES in all is an error (when only
-        planning too, so that `almove plan` refuses what `almove run` would)."""
-        x = duration * self.rate
-        needed = (math.floor(x + 1e-9) if x < 1e15 else x) + 1.0  # as sample_times makes them
-        if self.samples + needed <= MAX_SAMPLES:
-            if commit:
-                self.samples += int(needed)
-            return
-        hint = "lower the path-update rate (--rate) or the duration"
-        if needed > MAX_SAMPLES:
-            raise SampleLimitError(f"{what} would take {_count(needed)} samples ({duration:.6g} s at {self.rate:.6g} "
-                                   f"samples per second), more than the {MAX_SAMPLES:,} a run can record",
-                                   span, hint=hint, samples=needed, limit=MAX_SAMPLES)
-        raise SampleLimitError(f"with {what} the run would record {_count(self.samples + needed)} samples, more "
-                               f"than the {MAX_SAMPLES:,} it can hold", span, hint=hint + " of its motions and pauses",
-                               samples=self.samples + needed, limit=MAX_SAMPLES)
-
     def trajectories(self) -> Recording:
         """Every arm's trajectory on the run's one time axis (sampled when asked for)."""
-        times = merge_times(self.sample_groups + [np.array([self.thread.clock])])
+        times = self.budget.times(self.thread.clock)
         arms = {}
         for name, arm in self.arms.items():
             timeline = self.timelines.get(name) or ArmTimeline(name, arm.q.copy(), arm.hand)
-            arms[name] = (timeline, lambda qs, arm=arm: _tool_points(arm, qs))
+            arms[name] = (timeline, lambda qs, arm=arm: _tool_poses(arm, qs))
         return Recording(times, arms)
 
     def cancel(self) -> None:
@@ -617,10 +557,6 @@ class Interpreter:
 
     def _assign(self, env: Env, target: ast.Ident, value: object) -> None:
         cell = self._cell(env, target)
-        carried = self._carried.get(id(cell))
-        if carried is not None and isinstance(value, Frame):
-            arm, _, _ = carried
-            self._carried[id(cell)] = (arm, Trans(*ops.compose(ops.inverse(arm.tool_frame()), value)), cell)
         old = cell.value
         if isinstance(old, (Scalar, Vector)) and type(value) is type(old) and value.dim != old.dim:
             # Only reachable through procedure parameters without a dimension word.

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import ArithmeticFault, ExecutionError, IKError, PlanningError, Span
+from ..errors import ArithmeticFault, IKError, PlanningError, Span
 from ..lang import ast
 from ..planning.plan import Profile
 from ..planning.request import DurationSpec, JointMotionRequest, Limits, Relation, duration_problem
@@ -100,12 +100,20 @@ def read_options(s: ast.Move, evaluate: Evaluate, arm: Arm, per_joint) -> MoveOp
                     bound = per_joint(evaluate(value), dims, f"with {name}", value.span)
                     for b in bound:
                         _positive(float(b), f"with {name}", value.span)
-                    if relation is ast.Relation.EQ:
-                        setattr(opts, "cruise" if name == "velocity" else "blend", bound)
+                    # `= V` is the cruise rate and `= A` the blend acceleration; `<=` a bound.
+                    exact = relation is ast.Relation.EQ
+                    if name == "velocity" and exact:
+                        opts.cruise = bound
+                    elif name == "velocity":
+                        opts.velocity_bound = bound
+                    elif exact:
+                        opts.blend = bound
                     else:
-                        setattr(opts, f"{name}_bound", bound)
-                elif name in ("departure", "approach"):
-                    setattr(opts, name, evaluate(value))
+                        opts.acceleration_bound = bound
+                elif name == "departure":
+                    opts.departure = evaluate(value)
+                elif name == "approach":
+                    opts.approach = evaluate(value)
             case ast.Monitor():
                 monitors.append(clause)
     opts.monitors = tuple(monitors)
@@ -169,11 +177,7 @@ class PathBuilder:
     def joints_of(self, value, span: Span | None, what: str) -> np.ndarray:
         if isinstance(value, Joints):
             q = self.per_joint(value, self.arm.joint_dims(), what, span)
-            try:
-                self.arm.check_within_limits(q, what)
-            except ExecutionError as e:
-                e.span = span
-                raise
+            self.arm.check_within_limits(q, what, span)
         else:
             frame = self.frame_of(value, span)
             q = self.solve(frame, span, what)
@@ -193,11 +197,9 @@ class PathBuilder:
         except IKError as e:
             x, y, z = frame.pos
             position, orientation = e.residual or (float("nan"), float("nan"))
-            e.span = span
-            e.target = frame.pos.copy()
-            e.message = (f"{what}: {self.arm.name} cannot reach [{x:.6g}, {y:.6g}, {z:.6g}] m (in the "
-                         f"station): {e.reason} (residual {position:.3g} m, {orientation:.3g} rad)")
-            raise
+            raise IKError(f"{what}: {self.arm.name} cannot reach [{x:.6g}, {y:.6g}, {z:.6g}] m (in the "
+                          f"station): {e.reason} (residual {position:.3g} m, {orientation:.3g} rad)", span,
+                          e.hint, target=frame.pos.copy(), residual=e.residual, reason=e.reason) from None
 
     def frame_at(self, q: np.ndarray) -> Frame:
         rot, pos = self.arm.kin.tool_pose(q)

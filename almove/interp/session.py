@@ -96,10 +96,10 @@ class Session:
         import numpy as np
 
         out: dict[str, list] = {}
-        for arm, rel, cell in self._interpreter._carried.values():
+        for arm, part, rel in self._interpreter.carried():
             pose = np.eye(4)
             pose[:3, :3], pose[:3, 3] = rel.rot, rel.pos
-            out.setdefault(arm.name, []).append((cell.name, pose))
+            out.setdefault(arm.name, []).append((part, pose))
         return out
 
     @property

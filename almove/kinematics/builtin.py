@@ -17,7 +17,7 @@ import pinocchio as pin
 
 from .catalog import BUILTIN_MODELS, P, R
 from .dh import DHLink, build_dh_model, trans
-from .model import ArmModel, Segment, TaskSpace, segments_of
+from .model import ArmModel, ClosedForm, Segment, TaskSpace, segments_of
 
 DEG = math.pi / 180.0
 HAND_MAX = 0.08  # [m], the default largest opening of a hand
@@ -25,7 +25,7 @@ HAND_MAX = 0.08  # [m], the default largest opening of a hand
 
 def _dh_arm(name: str, description: str, links: list[DHLink], *, qmin, qmax, vmax, amax, home,
             modified: bool = False, tool: pin.SE3 | None = None, task: TaskSpace | None = None,
-            radius: float = 0.04, closed_form: str | None = None) -> ArmModel:
+            radius: float = 0.04, closed_form: ClosedForm | None = None) -> ArmModel:
     model = build_dh_model(name, links, modified=modified, tool=tool)
     model.lowerPositionLimit = np.asarray(qmin, dtype=float)
     model.upperPositionLimit = np.asarray(qmax, dtype=float)
@@ -83,7 +83,7 @@ def _puma560(p: dict[str, float]) -> ArmModel:
     return _dh_arm("puma560", "Unimation PUMA 560, 6R with a spherical wrist", links,
                    qmin=qlim[:, 0], qmax=qlim[:, 1], vmax=[2.0, 2.0, 2.0, 3.0, 3.0, 3.0],
                    amax=[5.0, 5.0, 5.0, 10.0, 10.0, 10.0],
-                   home=np.array([0, 45, -180, 0, 45, 0]) * DEG, closed_form="puma")
+                   home=np.array([0, 45, -180, 0, 45, 0]) * DEG, closed_form=ClosedForm.PUMA)
 
 
 def _ur5(p: dict[str, float]) -> ArmModel:

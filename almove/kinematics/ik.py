@@ -17,7 +17,7 @@ import pinocchio as pin
 
 from ..errors import IKError
 from .catalog import JointType
-from .model import ArmModel, Kinematics, TaskSpace
+from .model import ArmModel, ClosedForm, Kinematics, TaskSpace
 
 POSITION_TOLERANCE = 1e-9  # [m]
 ORIENTATION_TOLERANCE = 1e-9  # [rad]
@@ -57,7 +57,7 @@ class InverseKinematics:
     def solve(self, rot: np.ndarray, pos: np.ndarray, near: np.ndarray) -> np.ndarray:
         """The configuration inside the limits, nearest ``near``, whose tool is at the target."""
         near = np.asarray(near, dtype=float)
-        if self.model.closed_form == "puma":
+        if self.model.closed_form is ClosedForm.PUMA:
             candidates = puma_solutions(self.model, rot[None], pos[None])[0]
             best = _nearest_valid(self.model, candidates, near)
             if best is not None:
@@ -71,7 +71,7 @@ class InverseKinematics:
 
     def solve_all(self, rot: np.ndarray, pos: np.ndarray) -> np.ndarray:
         """Every closed-form solution (branches x dof; rows of NaN where a branch has none)."""
-        if self.model.closed_form != "puma":
+        if self.model.closed_form is not ClosedForm.PUMA:
             raise ValueError(f"{self.model.name} has no closed-form inverse kinematics")
         return puma_solutions(self.model, rot[None], pos[None])[0]
 
@@ -79,7 +79,7 @@ class InverseKinematics:
         """Solve a sequence of poses, each on the branch nearest the previous solution."""
         out = np.empty((len(positions), self.model.dof))
         previous = np.asarray(start, dtype=float)
-        if self.model.closed_form == "puma":
+        if self.model.closed_form is ClosedForm.PUMA:
             i = 0
             while i < len(positions):
                 every = puma_solutions(self.model, rots[i:i + 1], positions[i:i + 1])[0]

@@ -18,6 +18,12 @@ import pinocchio as pin
 from .catalog import JointType
 
 
+class ClosedForm(enum.Enum):
+    """An analytic inverse kinematics that an arm's geometry admits (docs/robots.md, "Inverse kinematics")."""
+
+    PUMA = "puma"  # the PUMA 560: eight solutions (shoulder, elbow, wrist)
+
+
 class TaskSpace(enum.Enum):
     """What a frame target constrains: the whole pose, the position, or x and y."""
 
@@ -70,7 +76,7 @@ class ArmModel:
     task_space: TaskSpace
     hand_max: float = 0.08
     geometry: tuple[Segment, ...] = ()
-    closed_form: str | None = None  # the name of an analytic IK solver, if the arm has one
+    closed_form: ClosedForm | None = None  # the arm's analytic IK, if it has one
     joint_names: tuple[str, ...] = field(default=())
 
     @property

@@ -2,7 +2,8 @@
 
 Header ``t``, then for each arm in the order the arms came to exist: ``ARM.q1..ARM.qN``,
 ``ARM.qd1..``, ``ARM.qdd1..``, ``ARM.x``, ``ARM.y``, ``ARM.z`` (the tool point in the station),
-``ARM.hand``; ARM in lower case, SI units, numbers as Python's ``repr`` of the float (they
+``ARM.rx``, ``ARM.ry``, ``ARM.rz`` (the tool's orientation in the station as a rotation vector,
+as URScript's poses write it: the axis times the angle in rad), ``ARM.hand``; ARM in lower case, SI units, numbers as Python's ``repr`` of the float (they
 round-trip). Rows are written in blocks, so the file is streamed rather than built whole.
 """
 
@@ -24,7 +25,7 @@ def header(trajectories: Recording) -> list[str]:
         dof = trajectories.dof(name)
         for prefix in ("q", "qd", "qdd"):
             columns += [f"{arm}.{prefix}{j + 1}" for j in range(dof)]
-        columns += [f"{arm}.x", f"{arm}.y", f"{arm}.z", f"{arm}.hand"]
+        columns += [f"{arm}.{c}" for c in ("x", "y", "z", "rx", "ry", "rz", "hand")]
     return columns
 
 
@@ -38,7 +39,7 @@ def write_csv(out: TextIO, trajectories: Recording, progress=None) -> None:
     for block in trajectories.blocks(BLOCK):
         parts = [next(iter(block.values())).t[:, None]]
         for tr in block.values():
-            parts += [tr.q, tr.qd, tr.qdd, tr.tool, tr.hand[:, None]]
+            parts += [tr.q, tr.qd, tr.qdd, tr.tool, tr.tool_rotation, tr.hand[:, None]]
         rows = np.hstack(parts)
         out.write("".join(",".join(map(repr, row)) + "\n" for row in rows.tolist()))
         done += len(rows)

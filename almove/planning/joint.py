@@ -24,12 +24,12 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..errors import LimitError, PlanningError
-from .plan import JointPieces, Motion, Profile, Segment, _derivative, polynomial_ranges
+from ..errors import LimitError, PlanningError, Quantity
+from .plan import JointPieces, Motion, Profile, Segment, derivative, polynomial_ranges
 from .profiles import lspb, piecewise, trapezoid
 from .profiles.polynomial import CUBIC_PEAKS, QUINTIC_PEAKS, cubic, quintic, rest_to_rest_time
 from .profiles.via_velocities import continuous_acceleration, heuristic
-from .limits import LIMIT_RTOL, Violation as _Violation, worst
+from ..execution.limits import LIMIT_RTOL, Violation as _Violation, position_slack, worst
 from .request import JointMotionRequest, Limits, Relation
 
 #: The profiles whose single segment is one rest-to-rest polynomial, and its peaks.
@@ -93,7 +93,7 @@ def plan_joint_motion(req: JointMotionRequest) -> Motion:
         try:
             return _planned(req, balanced, fixed)
         except LimitError as e:
-            if e.quantity != "position":
+            if e.quantity is not Quantity.POSITION:
                 raise
             # Times balanced for speed bent the path past a position limit: the proportional
             # split may not.
@@ -203,12 +203,11 @@ def _scaled_to(req: JointMotionRequest, durations: np.ndarray, total: float) -> 
 
 def _pinned_error(req: JointMotionRequest, segment: int, v) -> LimitError:
     unit = req.limits.units[v.joint]
-    per = "/s" if v.quantity == "velocity" else "/s^2"
+    per = v.quantity.per
     pinned = req.pinned[segment]
     what = f"via point {segment + 1}" if segment + 1 < req.segments else "the target"
-    quantity = v.quantity if v.quantity != "blend acceleration" else "acceleration"
-    article = "an" if quantity[0] in "aeiou" else "a"
-    value = f" {article} {quantity} of {v.value:.6g} {unit}{per}" if v.bound else f" {article} {quantity} above its limit"
+    quantity = v.quantity
+    value = f" {quantity.with_article} of {v.value:.6g} {unit}{per}" if v.bound else f" {quantity.with_article} above its limit"
     bound = f", above its limit of {v.bound:.6g} {unit}{per}" if v.bound else ""
     return LimitError(f"`where duration = {pinned:.6g} s` on {what} is too short: joint {v.joint + 1} of "
                       f"{req.arm} would reach{value} at t = {v.time:.6g} s{bound}",
@@ -403,8 +402,8 @@ class _Flat:
     def ranges(self) -> tuple[np.ndarray, ...]:
         """Per piece, (lowest, highest, where lowest, where highest) of q, qd and qdd (each
         3 x K, times since the piece's start), from one call for all three."""
-        velocity = _derivative(self.coeffs)
-        rows = np.concatenate([self.coeffs, velocity, _derivative(velocity)])
+        velocity = derivative(self.coeffs)
+        rows = np.concatenate([self.coeffs, velocity, derivative(velocity)])
         return tuple(r.reshape(3, -1) for r in polynomial_ranges(rows, np.tile(self.length, 3)))
 
     def peaks(self) -> tuple[np.ndarray, np.ndarray]:
@@ -421,7 +420,7 @@ def _excess(req: JointMotionRequest, built: _Built) -> tuple[float, _Violation |
         e = built.infeasible
         accel = float((req.limits.amax if req.blend is None else req.blend)[e.joint])
         factor = max(e.factor, 1.0 + 1e-6)  # blends that do not fit never pass as fitting
-        return factor, _Violation(e.joint, req.t0, accel * factor ** 2, accel, "acceleration")
+        return factor, _Violation(e.joint, req.t0, accel * factor ** 2, accel, Quantity.ACCELERATION)
     flat = built.flat
     return worst((name, peak, when, flat.joint, bound) for name, _, peak, when, bound in _piece_needs(req, flat))
 
@@ -431,23 +430,21 @@ def _piece_needs(req: JointMotionRequest, flat: _Flat):
     the peak, its time, the bound). Velocity scales as 1/stretch, acceleration as 1/stretch^2."""
     (v_peak, a_peak), (v_when, a_when) = flat.peaks()
     vmax, amax = req.limits.vmax[flat.joint], req.limits.amax[flat.joint]
-    yield "velocity", v_peak / vmax, v_peak, v_when, vmax
-    yield "acceleration", np.sqrt(a_peak / amax), a_peak, a_when, amax
+    yield Quantity.VELOCITY, v_peak / vmax, v_peak, v_when, vmax
+    yield Quantity.ACCELERATION, np.sqrt(a_peak / amax), a_peak, a_when, amax
 
 
 def _limit_error(req: JointMotionRequest, v: _Violation, suggestion: float) -> LimitError:
     unit = req.limits.units[v.joint]
-    per = "/s" if v.quantity == "velocity" else "/s^2"
+    per = v.quantity.per
     relation = "=" if req.duration.relation is Relation.EQ else "<="
-    error = LimitError(
+    return LimitError(
         f"with duration {relation} {req.duration.value:.6g} s, joint {v.joint + 1} of {req.arm} would reach "
-        f"{'an' if v.quantity[0] in 'aeiou' else 'a'} {v.quantity} of {v.value:.6g} {unit}{per} at t = {v.time:.6g} s, above its limit of "
+        f"{v.quantity.with_article} of {v.value:.6g} {unit}{per} at t = {v.time:.6g} s, above its limit of "
         f"{v.bound:.6g} {unit}{per}", req.duration.span or req.span,
         hint=f"allow more time: `with duration >= {suggestion:.3f}*seconds` "
              "fits the limits", joint=v.joint, time=v.time, value=v.value, bound=v.bound,
-        quantity=v.quantity)
-    error.suggestion = suggestion
-    return error
+        quantity=v.quantity, suggestion=suggestion)
 
 
 def _round_up_ms(seconds: float) -> float:
@@ -457,12 +454,12 @@ def _round_up_ms(seconds: float) -> float:
 
 def _check_positions(req: JointMotionRequest, built: _Built) -> None:
     lim = req.limits
-    span_q = np.maximum(1.0, np.abs(lim.qmax - lim.qmin))
+    slack = position_slack(lim.qmin, lim.qmax)
     flat = built.flat
     low, high, t_low, t_high = (r[0] for r in flat.ranges)
     j = flat.joint
-    above = high > lim.qmax[j] + LIMIT_RTOL * span_q[j]
-    below = low < lim.qmin[j] - LIMIT_RTOL * span_q[j]
+    above = high > lim.qmax[j] + slack[j]
+    below = low < lim.qmin[j] - slack[j]
     bad = np.flatnonzero(above | below)
     if not len(bad):
         return
@@ -478,7 +475,7 @@ def _check_positions(req: JointMotionRequest, built: _Built) -> None:
         built.segments[int(flat.segment[k])].span or req.span,
         hint="the path overshoots between its points; add a via point, or choose another "
              "profile (trapezoid moves stop at every point)",
-        joint=joint, time=when, value=float(value), bound=float(bound), quantity="position")
+        joint=joint, time=when, value=float(value), bound=float(bound), quantity=Quantity.POSITION)
 
 
 # --- building the profile ------------------------------------------------------------------

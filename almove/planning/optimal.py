@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import LimitError, PlanningError, Span
 from . import timelaw
 from .blends import corner_blend
-from .limits import LIMIT_RTOL, ceil_ms, sampled_needs, worst
+from ..execution.limits import LIMIT_RTOL, ceil_ms, sampled_needs, worst
 from .plan import EndStates, Motion, Profile, Space, sorted_evaluation
 from .request import JointMotionRequest, Relation
 
@@ -162,17 +162,15 @@ def plan_time_optimal(req: JointMotionRequest) -> Motion:
             if violation is None:
                 raise LimitError(f"with duration {spec.relation.value} {spec.value:.6g} s the arm has no time to move",
                                  spec.span or req.span, hint=f"allow more time: `with duration >= {fits:.3f}*seconds`")
-            unit = lim.units[violation.joint] + ("/s" if violation.quantity == "velocity" else "/s^2")
-            error = LimitError(
+            unit = lim.units[violation.joint] + violation.quantity.per
+            raise LimitError(
                 f"with duration {spec.relation.value} {spec.value:.6g} s, joint {violation.joint + 1} of {req.arm} "
-                f"would reach {'an' if violation.quantity[0] in 'aeiou' else 'a'} {violation.quantity} of "
+                f"would reach {violation.quantity.with_article} of "
                 f"{abs(violation.value):.6g} {unit} at t = {req.t0 + violation.time:.6g} s, above its limit of "
                 f"{violation.bound:.6g} {unit}", spec.span or req.span,
                 hint=f"allow more time: `with duration >= {fits:.3f}*seconds`", joint=violation.joint,
                 time=req.t0 + violation.time, value=float(violation.value), bound=violation.bound,
-                quantity=violation.quantity)
-            error.suggestion = fits
-            raise error
+                quantity=violation.quantity, suggestion=fits)
     marks = law.times_at(path.points)
     marks[0], marks[-1] = 0.0, law.duration
     segments = []

@@ -65,7 +65,7 @@ class Space(enum.Enum):
 _POWERS = np.arange(NCOEF)  # the power of each coefficient
 
 
-def _derivative(coeffs: np.ndarray) -> np.ndarray:
+def derivative(coeffs: np.ndarray) -> np.ndarray:
     """Coefficients (..., NCOEF) of the derivative, in the same layout."""
     out = np.zeros_like(coeffs)
     out[..., :-1] = coeffs[..., 1:] * _POWERS[1:]
@@ -112,7 +112,7 @@ def polynomial_ranges(coeffs: np.ndarray, lengths: np.ndarray) -> tuple[np.ndarr
     come in closed form up to degree 2 and as companion-matrix eigenvalues above, all rows of a
     degree at once."""
     K = len(coeffs)
-    slope = _derivative(coeffs)
+    slope = derivative(coeffs)
     # The derivative's degree for its roots: terms that change it by less than a part in 1e15
     # over the piece are rounding (they cannot move an extreme's value by more than that).
     powers = np.abs(slope) * np.maximum(lengths, 1e-300)[:, None] ** _POWERS
@@ -185,7 +185,7 @@ class JointPieces:
     def evaluate(self, tau: np.ndarray, order: int = 0) -> np.ndarray:
         coeffs = self.coeffs
         for _ in range(order):
-            coeffs = _derivative(coeffs)
+            coeffs = derivative(coeffs)
         if len(self.starts) == 1:
             return _horner(np.broadcast_to(coeffs[0], (len(tau), NCOEF)), tau)
         index = np.clip(np.searchsorted(self.starts, tau, side="right") - 1, 0, len(self.starts) - 1)
@@ -217,7 +217,7 @@ class PieceTable:
 
     @staticmethod
     def _of_table(starts: np.ndarray, table: np.ndarray) -> PieceTable:
-        coeffs = np.stack([table, _derivative(table), _derivative(_derivative(table))])
+        coeffs = np.stack([table, derivative(table), derivative(derivative(table))])
         return PieceTable(starts, coeffs, _degree(coeffs).max(axis=2))
 
     def fill(self, tau: np.ndarray, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> None:
@@ -309,7 +309,7 @@ class Segment(EndStates):
         for j, p in enumerate(self.joints):
             c = p.coeffs[-1] if end else p.coeffs[0]
             for _ in range(order):
-                c = _derivative(c)
+                c = derivative(c)
             s = self.duration - p.starts[-1] if end else 0.0
             out[j] = np.polynomial.polynomial.polyval(s, c)
         return out

@@ -51,7 +51,7 @@ def run_csv(tmp_path: Path, source: str, *extra: str) -> tuple[subprocess.Comple
 
 def arm_columns(arm: str, dof: int) -> list[str]:
     return ([f"{arm}.q{j}" for j in range(1, dof + 1)] + [f"{arm}.qd{j}" for j in range(1, dof + 1)]
-            + [f"{arm}.qdd{j}" for j in range(1, dof + 1)] + [f"{arm}.{c}" for c in ("x", "y", "z", "hand")])
+            + [f"{arm}.qdd{j}" for j in range(1, dof + 1)] + [f"{arm}.{c}" for c in ("x", "y", "z", "rx", "ry", "rz", "hand")])
 
 
 # Two arms declared in a non-alphabetical order, one with a capitalised name; a 0.333 s motion,
@@ -165,6 +165,34 @@ def test_csv_tool_columns_are_the_forward_kinematics(tmp_path):
     np.testing.assert_allclose(col["alpha.x"], np.cos(col["alpha.q1"]), rtol=0, atol=1e-12)
     np.testing.assert_allclose(col["alpha.y"], np.sin(col["alpha.q1"]), rtol=0, atol=1e-12)
     np.testing.assert_allclose(col["alpha.z"], 0.0, rtol=0, atol=1e-12)
+
+
+def test_csv_orientation_columns_are_the_tool_rotation(tmp_path):
+    _, header, rows = run_csv(tmp_path, TWO_ARMS)
+    col = columns(header, rows)
+    assert header.index("zeta.rx") == header.index("zeta.z") + 1 and header.index("zeta.hand") == header.index("zeta.rz") + 1
+    # planar arms turn about z only: the base's 90 degrees plus q1 + q2 (zeta), q1 (alpha)
+    for arm, turn in (("zeta", np.pi / 2 + col["zeta.q1"] + col["zeta.q2"]), ("alpha", col["alpha.q1"])):
+        np.testing.assert_allclose(col[f"{arm}.rx"], 0.0, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(col[f"{arm}.ry"], 0.0, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(col[f"{arm}.rz"], np.angle(np.exp(1j * turn)), rtol=0, atol=1e-12)
+
+
+def test_tool_rotation_is_the_forward_kinematics_of_a_puma_even_at_a_half_turn():
+    import pinocchio as pin
+
+    # At joints(0, 45, -180, 0, -45, 0) the PUMA's tool is turned half a turn from the station's axes.
+    result = almove.Session().run("units deg; move barm to joints(0, 45, -180, 0, -45, 0) with duration = 1*seconds;")
+    tr = result.trajectories["barm"]
+    from almove.kinematics.builtin import build_model
+    from almove.kinematics.model import Kinematics
+
+    kin = Kinematics(build_model("puma560"))
+    rots, _ = kin.tool_poses(tr.q)
+    angles = np.linalg.norm(tr.tool_rotation, axis=1)
+    assert np.all(angles <= np.pi + 1e-12) and np.any(angles > np.pi - 1e-3)
+    for turn, rot in zip(tr.tool_rotation, rots):
+        np.testing.assert_allclose(pin.exp3(turn), rot, rtol=0, atol=1e-9)
 
 
 def test_csv_hand_column(tmp_path):

@@ -20,7 +20,7 @@ import pytest
 import almove
 from almove.errors import (EXIT_RUNTIME, EXIT_STATIC, ExecutionError, IKError, LimitError,
                            PlanningError, StaticError)
-from almove.errors import BranchSwitch, CartesianUnreachable
+from almove.errors import BranchSwitch, CartesianUnreachable, Quantity
 
 TOL = 1e-9
 
@@ -203,7 +203,7 @@ def test_problem2_fixed_duration_is_a_limit_error(relation):
     e = failure(src, LimitError)
     assert e.exit_code == 70
     assert spanned(src, e.span) == f"with duration {relation} 2*seconds"
-    assert e.joint == 0 and e.quantity == "velocity"
+    assert e.joint == 0 and e.quantity is Quantity.VELOCITY
     assert e.value > 2.0 and e.bound == 2.0
     assert f"with duration {relation} 2 s, joint 1 of p would reach a velocity of" in e.message
     assert "above its limit of 2 rad/s" in e.message and "singularity" in e.message
@@ -439,7 +439,7 @@ def test_a_pure_rotation_with_speed_keeps_the_joint_limits():
 def test_a_short_fixed_duration_is_a_limit_error_with_a_hint_that_fits():
     src = "move barm to barm + 20*cm*yhat linearly with duration <= 0.2*seconds;"
     e = failure(src, LimitError)
-    assert e.quantity in ("velocity", "acceleration") and e.bound > 0 and abs(e.value) > e.bound
+    assert e.quantity in (Quantity.VELOCITY, Quantity.ACCELERATION) and e.bound > 0 and abs(e.value) > e.bound
     suggested = float(re.search(r"with duration >= ([0-9.]+)\*seconds", e.hint).group(1))
     _, result, _ = run(src.replace("<= 0.2", f"= {suggested}"))
     assert result.plan.motions[0].duration == pytest.approx(suggested)

@@ -25,7 +25,7 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from almove.errors import LimitError, PlanningError
+from almove.errors import LimitError, PlanningError, Quantity
 from almove.planning.joint import plan_joint_motion
 from almove.planning.plan import Profile
 from almove.planning.request import DurationSpec, JointMotionRequest, Limits, Relation
@@ -455,14 +455,14 @@ SHORT_OK = [c for c in ALL if c[1] not in LSPBS and c[1] is not Profile.TRAPEZOI
 
 
 def _check_limit_error(e: LimitError, lim: Limits, T: float, n: int):
-    assert e.quantity in ("velocity", "acceleration")
+    assert e.quantity in (Quantity.VELOCITY, Quantity.ACCELERATION)
     assert e.joint in range(n)
     assert T0 - 1e-12 <= e.time <= T0 + T + 1e-9
-    bound = (lim.vmax if e.quantity == "velocity" else lim.amax)[e.joint]
+    bound = (lim.vmax if e.quantity is Quantity.VELOCITY else lim.amax)[e.joint]
     assert e.bound == bound
     assert e.value > e.bound * (1 + RTOL)
     text = e.message
-    assert f"joint {e.joint + 1}" in text and e.quantity in text
+    assert f"joint {e.joint + 1}" in text and e.quantity.value in text
     assert f"{e.value:.6g}" in text and f"{e.bound:.6g}" in text and f"t = {e.time:.6g} s" in text
     match = HINT.search(e.hint or "")
     assert match, e.hint
@@ -489,7 +489,7 @@ def test_too_short_fixed_duration_is_a_limit_error_whose_suggestion_fits(name, p
     loose = limits(points.shape[1], 1e12, 1e12)
     split = T * minimum / minimum.sum()
     shape = plan(points, loose, profile, sync=sync, pinned=tuple(split))
-    order = 1 if e.quantity == "velocity" else 2
+    order = 1 if e.quantity is Quantity.VELOCITY else 2
     # (at a via point the acceleration of cubic/quintic jumps: either side may hold the value)
     at_time = [abs(float(seg.at(e.time)[order][0, e.joint])) for seg in shape.segments
                if seg.t0 - 1e-9 <= e.time <= seg.t1 + 1e-9]
@@ -510,7 +510,7 @@ def test_too_short_worked_examples():
     with pytest.raises(LimitError) as info:
         plan([[0.0], [math.pi / 2]], lim, Profile.SPLINE, duration=DurationSpec(Relation.EQ, 1.0))
     e = info.value
-    assert (e.quantity, e.joint) == ("velocity", 0)
+    assert (e.quantity, e.joint) == (Quantity.VELOCITY, 0)
     assert e.value == pytest.approx(1.5 * math.pi / 2, rel=1e-12)
     assert e.time == pytest.approx(T0 + 0.5, abs=1e-9)
     assert "with duration >= 2.357*seconds" in e.hint  # 1.5 (pi/2) / 1 = 2.3562
@@ -518,7 +518,7 @@ def test_too_short_worked_examples():
     with pytest.raises(LimitError) as info:
         plan([[0.0], [math.pi / 2]], lim, Profile.SPLINE, duration=DurationSpec(Relation.EQ, 1.0))
     e = info.value
-    assert (e.quantity, e.value) == ("acceleration", pytest.approx(3 * math.pi, rel=1e-12))
+    assert (e.quantity, e.value) == (Quantity.ACCELERATION, pytest.approx(3 * math.pi, rel=1e-12))
     assert min(abs(e.time - T0), abs(e.time - T0 - 1.0)) <= 1e-9  # at either end
     assert "with duration >= 2.171*seconds" in e.hint  # sqrt(6 (pi/2) / 2) = 2.1708
 
@@ -792,7 +792,7 @@ def test_rest_to_rest_time_is_where_a_limit_is_just_met(kind, seed):
     """The closed-form minimum time of one rest-to-rest cubic or quintic: at it, the binding
     joint's exact peak rate or acceleration (polynomial_ranges) equals its limit, and none is
     above."""
-    from almove.planning.plan import _derivative, polynomial_ranges
+    from almove.planning.plan import derivative, polynomial_ranges
     from almove.planning.profiles.polynomial import CUBIC_PEAKS, QUINTIC_PEAKS, cubic, quintic, rest_to_rest_time
 
     rng = np.random.default_rng(seed)
@@ -800,9 +800,9 @@ def test_rest_to_rest_time_is_where_a_limit_is_just_met(kind, seed):
     vmax, amax = 10.0 ** rng.uniform(-1, 1, 6), 10.0 ** rng.uniform(-1, 2, 6)
     T = rest_to_rest_time(CUBIC_PEAKS if kind == "cubic" else QUINTIC_PEAKS, q1 - q0, vmax, amax)
     c = cubic(q0, q1, 0.0, 0.0, T) if kind == "cubic" else quintic(q0, q1, 0.0, 0.0, 0.0, 0.0, T)
-    qd = _derivative(c)
+    qd = derivative(c)
     need = []
-    for rows, bound, power in ((qd, vmax, 1.0), (_derivative(qd), amax, 0.5)):
+    for rows, bound, power in ((qd, vmax, 1.0), (derivative(qd), amax, 0.5)):
         low, high, _, _ = polynomial_ranges(rows, np.full(6, T))
         need.append((np.maximum(np.abs(low), np.abs(high)) / bound) ** power)
     assert np.max(need) == pytest.approx(1.0, rel=1e-12)

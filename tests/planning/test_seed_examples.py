@@ -23,7 +23,7 @@ import numpy as np
 import pytest
 
 import almove
-from almove.errors import ExecutionError, LimitError
+from almove.errors import ExecutionError, LimitError, Quantity
 
 SEEDS = Path(__file__).resolve().parents[2] / "programs" / "seeds"
 DEG = math.pi / 180  # rad per degree
@@ -422,7 +422,7 @@ def test_coffee_bot_353_in_half_a_second_breaks_the_acceleration_limit():
                    "move c to joints(9.5*inches) with departure = 1*inches*xhat with approach = -1*inches*xhat\n"
                    "  with profile = poly353 with duration = 0.5*seconds;\n")
     error = caught.value
-    assert error.quantity == "acceleration"
+    assert error.quantity is Quantity.ACCELERATION
     # 572.022 in/s^2 at the lift-off point; the profile is symmetric, and of the two equal
     # peaks the earlier is reported (the set-down point's is at 0.397584 s)
     assert error.value == pytest.approx(14.5294, abs=TOL)

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...errors import LimitError
-from ..limits import Violation, ceil_ms
+from ...errors import LimitError, Quantity
+from ...execution.limits import Violation, ceil_ms
 from ..request import Relation
 
 
@@ -63,8 +63,7 @@ def limit_error(req, v: Violation | None, shortest: float, grid=None, pinned: bo
     if v is None:  # a law that no grid point shows too fast: only rounding can bring this here
         return LimitError(f"the motion cannot be timed in {spec.value:.6g} s", spec.span or req.span,
                           hint=f"allow more time: `with duration >= {fits:.3f}*seconds`")
-    unit = req.limits.units[v.joint] + ("/s" if v.quantity == "velocity" else "/s^2")
-    article = "an" if v.quantity[0] in "aeiou" else "a"
+    unit = req.limits.units[v.joint] + v.quantity.per
     singular = grid is not None and rate_peaks(grid[0], grid[1][:, v.joint]) and \
         near_singularity(_smallest_singular_values(grid[2]))
     near = " (the path passes near a singularity of the arm)" if singular else ""
@@ -78,16 +77,14 @@ def limit_error(req, v: Violation | None, shortest: float, grid=None, pinned: bo
         hint = f"allow more time: `with duration >= {fits:.3f}*seconds`"
         span = spec.span or req.span
     if margin is not None:  # within the limit, but nearer it than the planner keeps to
-        share = margin[0] if v.quantity == "velocity" else margin[1]
+        share = margin[0] if v.quantity is Quantity.VELOCITY else margin[1]
         limit = v.bound / share
         above = (f"within {(1 - share) * 100:.3g}% of its limit of {limit:.6g} {unit} (the planner keeps "
                  "that much below each limit, for the path between the points it checks)")
     else:
         above = f"above its limit of {v.bound:.6g} {unit}"
-    error = LimitError(
-        f"{what}, joint {v.joint + 1} of {req.arm} would reach {article} {v.quantity} of {abs(v.value):.6g} "
+    return LimitError(
+        f"{what}, joint {v.joint + 1} of {req.arm} would reach {v.quantity.with_article} of {abs(v.value):.6g} "
         f"{unit} at t = {v.time:.6g} s, {above}{near}", span, hint=hint,
-        joint=v.joint, time=v.time, value=float(v.value), bound=v.bound, quantity=v.quantity)
-    if not pinned:
-        error.suggestion = fits
-    return error
+        joint=v.joint, time=v.time, value=float(v.value), bound=v.bound, quantity=v.quantity,
+        suggestion=None if pinned else fits)

@@ -21,9 +21,9 @@ from functools import cached_property
 
 import numpy as np
 
-from ...errors import AlmoveError, BranchSwitch, LimitError, PlanningError, Span
+from ...errors import AlmoveError, BranchSwitch, LimitError, PlanningError, Quantity, Span
 from .. import timelaw
-from ..limits import LIMIT_RTOL, Violation, ceil_ms, sampled_needs, worst
+from ...execution.limits import LIMIT_RTOL, Violation, ceil_ms, sampled_needs, worst
 from ..plan import Motion, Profile, SampledSegment, Space, clip, sample_times
 from ..request import Limits, Relation
 from .geometry import STILL, Pose, ToolPath, build_path, has_half_turn, pose_step
@@ -209,7 +209,7 @@ def _singular_points(req: CartesianRequest, path: ToolPath, g: _Grid) -> None:
         raise LimitError(f"the path meets a singularity of the arm {fraction:.0%} of the way {req.between(segment)}, "
                          "where a straight path would need a joint to turn without bound", req.span,
                          hint="move in joint space (leave out 'linearly'), or start away from the singular "
-                              "configuration (for a wrist, joint 5 away from 0)", quantity="velocity")
+                              "configuration (for a wrist, joint 5 away from 0)", quantity=Quantity.VELOCITY)
 NEAR_LIMIT = 0.97  # a law that needs no more than this of any limit at the grid's points is checked no further
 
 
@@ -473,13 +473,13 @@ def _pinned(req: CartesianRequest, path: ToolPath, g: _Grid, free, fastest):
         fastest_times = np.diff(fastest.times_at(path.points))
         trial = timelaw.Scaled(fastest, wanted[k] / fastest_times[k]) if fastest_times[k] > 0 else fastest
         _, violation = _need(trial, g.s, g.dq, g.ddq, req.limits.vmax, req.limits.amax, req.t0)
-        joint = f"joint {violation.joint + 1} of {req.arm} would exceed its {violation.quantity} limit" \
+        joint = f"joint {violation.joint + 1} of {req.arm} would exceed its {violation.quantity.value} limit" \
             if violation is not None else "the arm cannot move that fast"
         span = req.point_spans[k + 1] if k + 1 < len(req.point_spans) else req.span
         raise LimitError(f"the segment {what} cannot take {wanted[k]:.6g} s: {joint}; it needs at least "
                          f"{times[k]:.6g} s", span, hint=f"give it `where duration = {fits:.3f}*seconds` or more",
                          joint=None if violation is None else violation.joint,
-                         quantity="" if violation is None else violation.quantity)
+                         quantity=None if violation is None else violation.quantity)
     try:
         return timelaw.Warped(law, law.times_at(path.points), wanted), asked
     except ValueError:
