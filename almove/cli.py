@@ -123,7 +123,6 @@ def run_program(path: str, stdout: TextIO, stderr: TextIO, *, display_name: str 
     """``almove run PATH`` (or ``almove plan PATH``): the program's output and the summary
     lines on ``stdout``, diagnostics on ``stderr``, output files written atomically."""
     from .interp.session import Session
-    from .lang.parser import decode_source
     from .output.plot import PlotUnavailable
 
     name = display_name or path
@@ -138,11 +137,10 @@ def run_program(path: str, stdout: TextIO, stderr: TextIO, *, display_name: str 
                       progress=lambda clock, motions: bar.update(
                           f"almove: {motions} motion{'s' * (motions != 1)}, program time {clock:.1f} s"))
     try:
-        source = decode_source(data)
         if plan_only:
             from .output.plan import plan_json, plan_table
 
-            plan = session.plan(source, filename=name)
+            plan = session.plan(data, filename=name)
             stdout.write(plan_table(plan))
             if json_file:
                 from .output.files import atomic_text
@@ -163,7 +161,7 @@ def run_program(path: str, stdout: TextIO, stderr: TextIO, *, display_name: str 
             stdout.write(f"viewer: {viewer.url()}\n")
             stdout.flush()
         try:
-            result = session.run(source, filename=name, rate=rate)
+            result = session.run(data, filename=name, rate=rate)
         except BaseException:
             if viewer is not None:
                 from .output.viewer import close_viewer
@@ -201,10 +199,7 @@ def run_program(path: str, stdout: TextIO, stderr: TextIO, *, display_name: str 
         stdout.flush()
         stderr.write(f"almove: error: cannot write '{e.filename}': {e.strerror}\n")
         return EXIT_CANTCREAT
-    except AlmoveError as e:
-        e.filename = name
-        if e.source is None:  # the bytes did not decode: show the line as best we can
-            e.source = data.decode("utf-8", "replace")
+    except AlmoveError as e:  # located by the session
         stdout.flush()
         bar.done()
         stderr.write(render_diagnostic(e))
@@ -216,7 +211,6 @@ def run_program(path: str, stdout: TextIO, stderr: TextIO, *, display_name: str 
 
 def check_programs(paths: list[str], stdout: TextIO, stderr: TextIO, robot: str = "puma560") -> int:
     from .interp.session import Session
-    from .lang.parser import decode_source
 
     worst = EXIT_OK
     for path in paths:
@@ -225,11 +219,8 @@ def check_programs(paths: list[str], stdout: TextIO, stderr: TextIO, robot: str 
             worst = max(worst, EXIT_NOINPUT)
             continue
         try:
-            Session(robot).check(decode_source(data), filename=path)
-        except AlmoveError as e:
-            e.filename = path
-            if e.source is None:
-                e.source = data.decode("utf-8", "replace")
+            Session(robot).check(data, filename=path)
+        except AlmoveError as e:  # located by the session
             stderr.write(render_diagnostic(e))
             worst = max(worst, e.exit_code)
         else:

@@ -48,11 +48,21 @@ class AlmoveError(Exception):
         self.message = message
         self.span = span
         self.hint = hint
-        # Set by the session that ran the source, so that the error can be rendered.
+        # Where it happened, known to the session that ran the source: it raises a located
+        # copy (:meth:`located`), so that the error can be rendered.
         self.filename: str = "<string>"
         self.source: str | None = None
         # What the program had printed before a runtime error stopped it.
         self.output: str = ""
+
+    def located(self, filename: str, source: str | None, output: str = "") -> AlmoveError:
+        """A copy of this error (same type, same fields) that knows where it happened: the
+        ``filename`` shown, the ``source`` text its span points into and the ``output`` printed
+        before it. The session raises the copy; an error is never changed once raised."""
+        copy = type(self).__new__(type(self), *self.args)
+        copy.__dict__.update(self.__dict__)
+        copy.filename, copy.source, copy.output = filename, source, output
+        return copy
 
     def __str__(self) -> str:
         where = f"{self.filename}:{self.span.line}:{self.span.column}: " if self.span else ""

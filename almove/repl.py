@@ -58,7 +58,10 @@ class Repl:
                                report=self.stdout.write)
         self.history: list[str] = []  # the inputs that ran, for :save
 
-    def run(self, source: str, filename: str = "<repl>") -> None:
+    def run(self, source: str | bytes, filename: str = "<repl>") -> None:
+        """Run one input (text, or a file's bytes) in the session; an error is reported."""
+        from .lang.parser import decode_source
+
         result = None
         try:
             result = self.session.run(source, filename=filename)
@@ -68,7 +71,8 @@ class Repl:
             self.status = e.exit_code
             if e.exit_code == 65:
                 return  # nothing of it ran
-        self.history.append(source if source.endswith("\n") else source + "\n")
+        text = source if isinstance(source, str) else decode_source(source)  # it decoded: it ran
+        self.history.append(text if text.endswith("\n") else text + "\n")
         if self.viewer is not None:
             from .output.viewer import redraw
 
@@ -135,8 +139,6 @@ class Repl:
         self.stdout.write(f"saved {len(self.history)} input{'s' * (len(self.history) != 1)} to {path}\n")
 
     def load(self, path: str) -> None:
-        from .lang.parser import decode_source
-
         if "\0" in path:
             self.stderr.write(f"cannot read '{_shown(path)}': a file name cannot contain a NUL byte\n")
             return
@@ -145,13 +147,7 @@ class Repl:
         except OSError as e:
             self.stderr.write(f"cannot read '{path}': {e.strerror}\n")
             return
-        try:
-            source = decode_source(data)
-        except AlmoveError as e:
-            e.filename, e.source = path, data.decode("utf-8", "replace")
-            self.stderr.write(render_diagnostic(e))
-            return
-        self.run(source, filename=path)
+        self.run(data, filename=path)  # the session decodes it (and locates an encoding error)
 
     def completions(self, text: str) -> list[str]:
         if text.startswith(":"):

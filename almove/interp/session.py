@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING
 from ..errors import AlmoveError, ArithmeticFault, ExecutionError, ParseError
 from ..lang import ast
 from ..lang.checker import Checker
-from ..lang.parser import parse
+from ..lang.parser import decode_source, parse
 from . import DEFAULT_MAX_STEPS
 from .models import ModelCatalog
 
@@ -112,14 +112,16 @@ class Session:
         if self._write is not None:
             self._write(text)
 
-    def check(self, source: str, filename: str = "<string>"):
-        """Parse and check ``source`` without running it; raises a StaticError if it is wrong.
-        The session's declarations are not changed."""
+    def check(self, source: str | bytes, filename: str = "<string>"):
+        """Parse and check ``source`` (text, or a program file's bytes: see :meth:`run`) without
+        running it; raises a StaticError if it is wrong. The session's declarations are not
+        changed."""
+        source = _decoded(source, filename)
         self._checker.base_dir = _program_dir(filename)
         try:
             return self._static(lambda: self._checker.check(parse(source), commit=False))
         except AlmoveError as e:
-            raise _located(e, source, filename, "") from None
+            raise e.located(filename, source) from e
 
     def _static(self, work: Callable[[], ast.Program], faults: bool = False) -> ast.Program:
         """Parse and check on the deep stack (see :func:`_on_deep_stack`)."""
@@ -132,19 +134,24 @@ class Session:
                              hint="split it into procedures") from None
         return checked[0]
 
-    def plan(self, source: str, filename: str = "<string>") -> Plan:
+    def plan(self, source: str | bytes, filename: str = "<string>") -> Plan:
         """Run ``source`` planning its motions without sampling them (``almove plan``)."""
         return self._run(source, filename, DEFAULT_RATE, sampling=False).plan
 
-    def run(self, source: str, filename: str = "<string>", rate: float = DEFAULT_RATE) -> Result:
+    def run(self, source: str | bytes, filename: str = "<string>", rate: float = DEFAULT_RATE) -> Result:
         """Parse, check and run ``source``; raises a StaticError before anything runs, or an
-        ExecutionError (with ``output``: what had been printed) when the run fails."""
+        ExecutionError (with ``output``: what had been printed) when the run fails.
+
+        ``source`` is the program's text, or the bytes of a program file: UTF-8 text (a byte
+        order mark is dropped), anything else a SourceEncodingError. Every error raised is
+        located here, once: it carries ``filename``, the source and the output before it."""
         return self._run(source, filename, rate, sampling=True)
 
-    def _run(self, source: str, filename: str, rate: float, sampling: bool) -> Result:
+    def _run(self, source: str | bytes, filename: str, rate: float, sampling: bool) -> Result:
         if not (isinstance(rate, (int, float)) and math.isfinite(rate) and 0 < rate <= MAX_RATE):
             raise ValueError(f"rate must be a positive number of samples per second, at most "
                              f"{MAX_RATE:,.0f}, not {rate!r}")
+        source = _decoded(source, filename)
         import numpy as np  # loaded with the interpreter
 
         interp = self._interpreter
@@ -156,23 +163,23 @@ class Session:
             program = self._static(lambda: self._checker.check(parse(source)), faults=True)
             _on_deep_stack(lambda: interp.run(program), interp.cancel, faults=True)
         except AlmoveError as e:
-            raise _located(e, source, filename, "".join(self._output)) from None
+            raise e.located(filename, source, "".join(self._output)) from e
         except RecursionError:
             error = ExecutionError(f"statements, expressions or procedure calls nest more than "
                                    f"about {RECURSION_LIMIT // 10:,} deep", interp.current,
                                    hint="does a recursion never end?")
-            raise _located(error, source, filename, "".join(self._output)) from None
+            raise error.located(filename, source, "".join(self._output)) from None
         except FloatingPointError as e:
             # numpy overflowed (or divided by zero) where no check foresaw it: an error, not a warning.
             error = ArithmeticFault(f"a number in this statement is out of range ({e})", interp.current,
                                     hint="are its values finite and within reason?")
-            raise _located(error, source, filename, "".join(self._output)) from None
+            raise error.located(filename, source, "".join(self._output)) from None
         except (ArithmeticError, ValueError, np.linalg.LinAlgError) as e:
             # A numerical failure almove did not foresee: reported where it happened, not as a traceback.
             error = ExecutionError(f"this statement could not be computed ({type(e).__name__}: {e})",
                                    interp.current, hint="are its values finite and within reason? If they "
                                    "are, this is a bug in almove")
-            raise _located(error, source, filename, "".join(self._output)) from None
+            raise error.located(filename, source, "".join(self._output)) from None
         from ..planning.plan import Plan
 
         plan = Plan(tuple(interp.motions[first_motion:]))
@@ -234,6 +241,12 @@ def _program_dir(filename: str) -> Path:
     return path.parent if path.is_file() else Path(".")
 
 
-def _located(error: AlmoveError, source: str, filename: str, output: str) -> AlmoveError:
-    error.source, error.filename, error.output = source, filename, output
-    return error
+def _decoded(source: str | bytes, filename: str) -> str:
+    """The program's text: ``source`` itself, or a file's bytes decoded (see decode_source).
+    An encoding error is located in the text as well as it decodes."""
+    if isinstance(source, str):
+        return source
+    try:
+        return decode_source(source)
+    except AlmoveError as e:
+        raise e.located(filename, source.decode("utf-8", "replace")) from e
