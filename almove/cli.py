@@ -196,6 +196,8 @@ def run_program(path: str, stdout: TextIO, stderr: TextIO, *, display_name: str 
         stderr.write(f"almove: error: {e}\n")
         return EXIT_USAGE
     except OSError as e:
+        if isinstance(e, BrokenPipeError) and e.filename is None:
+            raise  # standard output is a closed pipe: no file to name (see console)
         stdout.flush()
         stderr.write(f"almove: error: cannot write '{e.filename}': {e.strerror}\n")
         return EXIT_CANTCREAT
@@ -269,14 +271,17 @@ EXIT_BROKEN_PIPE = 141  # what a shell reports for a program ended by SIGPIPE
 
 def console() -> None:
     """The console script's entry point. Output into a closed pipe (``almove run p.al | head``)
-    ends the program quietly."""
+    ends any command quietly with status 141: nothing more is printed, no traceback."""
     try:
         status = main()
-        sys.stdout.flush()
+        sys.stdout.flush()  # here, not at shutdown: a closed pipe is then caught below
     except KeyboardInterrupt:  # Ctrl-C: stop quietly, as a shell reports it
         status = 130
     except BrokenPipeError:
+        # What is still buffered for stdout goes nowhere, so that Python's own flush at
+        # shutdown does not fail again ("Exception ignored ... BrokenPipeError").
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
         status = EXIT_BROKEN_PIPE
     sys.exit(status)

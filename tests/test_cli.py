@@ -181,3 +181,24 @@ def test_ctrl_c_during_a_long_run_ends_it_at_once_with_130(tmp_path):
     _, err = process.communicate(timeout=20)
     assert process.returncode == 130
     assert "Traceback" not in err
+
+
+@pytest.mark.parametrize("args", [["run", "{many}"], ["run", "{many}", "--quiet"], ["plan", "{move}"],
+                                  ["check", "{many}", "{move}"], ["test", "{dir}"], ["robots"],
+                                  ["repl"]])
+def test_output_into_a_closed_pipe_ends_any_command_quietly_with_141(args, tmp_path):
+    """``almove ... | head -1``: the reader has gone before (or while) the command writes; it
+    stops with the shell's status for SIGPIPE, prints nothing on stderr, no traceback and no
+    "Exception ignored" from Python's shutdown."""
+    many = tmp_path / "many.al"
+    many.write_text("scalar i;\nfor i <- 1 step 1 until 20000 do print(i);\n")
+    move = tmp_path / "move.al"
+    move.write_text("units deg; move barm to joints(10, 45, -170, 0, 45, 0);\n")
+    (tmp_path / "hello.al").write_text('print("hello");\n')
+    (tmp_path / "hello.golden").write_text("== exit 0\n== stdout (1 line)\nhello\n== stderr (0 lines)\n")
+    argv = [a.format(many=many, move=move, dir=tmp_path) for a in args]
+    process = subprocess.Popen([sys.executable, "-m", "almove", *argv], stdin=subprocess.PIPE,
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    process.stdout.close()  # as head does once it has its line
+    _, err = process.communicate(b'print("a"); print("b");\n', timeout=120)
+    assert (process.returncode, err.decode()) == (141, "")
