@@ -16,6 +16,7 @@ EXIT_USAGE = 2
 EXIT_STATIC = 65  # sysexits EX_DATAERR
 EXIT_NOINPUT = 66  # sysexits EX_NOINPUT
 EXIT_RUNTIME = 70  # sysexits EX_SOFTWARE
+EXIT_CANTCREAT = 73  # sysexits EX_CANTCREAT: an output file cannot be written
 
 
 @dataclass(frozen=True)

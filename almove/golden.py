@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import TextIO
 
 from .errors import EXIT_NOINPUT
+from .runner import run_program
 
 _HEADER = re.compile(r"^== (stdout|stderr) \((\d+) lines?\)( no final newline)?$")
 
@@ -48,8 +49,6 @@ class Outcome:
 
 def run_for_golden(program: Path) -> Outcome:
     """Run ``program`` as ``almove run NAME.al`` from its own directory, in this process."""
-    from .cli import run_program
-
     out, err = io.StringIO(), io.StringIO()
     cwd = os.getcwd()
     os.chdir(program.parent)
