@@ -60,9 +60,9 @@ def run_program(path: str, stdout: TextIO, stderr: TextIO, *, display_name: str 
                     out.write(plan_json(plan, session.arms))
             return EXIT_OK
         if plot:
-            from .output.plot import _pyplot
+            from .output.plot import require_matplotlib
 
-            _pyplot()  # fail before running if matplotlib is missing
+            require_matplotlib()  # fail before running, not after
         viewer = None
         if view:
             from .output.viewer import open_viewer, watch_interrupts

@@ -15,6 +15,12 @@ class PlotUnavailable(Exception):
     """Matplotlib is not installed."""
 
 
+def require_matplotlib() -> None:
+    """Raise :class:`PlotUnavailable` now if matplotlib is missing, so that ``--plot`` fails
+    before a long run rather than after it."""
+    _pyplot()
+
+
 def _pyplot():
     try:
         import matplotlib

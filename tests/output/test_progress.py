@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 import io
+import sys
+
+import pytest
 
 from almove.output import progress
+from almove.output.plot import PlotUnavailable, require_matplotlib
 
 
 class Terminal(io.StringIO):
@@ -46,3 +50,9 @@ def test_plot_without_matplotlib_is_a_clear_usage_error(tmp_path):
     assert result.stdout == ""  # it stops before running
     assert "--plot needs matplotlib" in result.stderr and "almove[plot]" in result.stderr
     assert not (tmp_path / "p.png").exists()
+
+
+def test_require_matplotlib_raises_plot_unavailable_without_it(monkeypatch):
+    monkeypatch.setitem(sys.modules, "matplotlib", None)
+    with pytest.raises(PlotUnavailable, match=r"pip install 'almove\[plot\]'"):
+        require_matplotlib()
