@@ -100,9 +100,8 @@ class Repl:
                 self.where()
             case ":plan":
                 from .output.plan import plan_table
-                from .planning.plan import Plan
 
-                self.stdout.write(plan_table(Plan(tuple(self.session._interpreter.motions))))
+                self.stdout.write(plan_table(self.session.planned))
             case ":save":
                 self.save(argument)
             case ":load":
@@ -154,7 +153,7 @@ class Repl:
             return [c for c in COMMANDS if c.startswith(text)]
         from .kinematics.catalog import BUILTIN_MODELS
 
-        names = set(KEYWORDS) | self.session._checker.globals.visible_names() | set(BUILTIN_MODELS)
+        names = set(KEYWORDS) | self.session.names() | set(BUILTIN_MODELS)
         return sorted(n for n in names if n.startswith(text.lower()))
 
 

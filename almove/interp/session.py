@@ -25,6 +25,7 @@ from .models import ModelCatalog
 
 if TYPE_CHECKING:
     from ..execution.trajectory import Trajectory
+    from ..kinematics.model import ArmModel
     from ..planning.plan import Plan
     from .interpreter import Interpreter
 
@@ -106,6 +107,25 @@ class Session:
     def time(self) -> float:
         """The program clock [s]: where the session's timeline has got to."""
         return self._interpreter.thread.clock
+
+    @property
+    def planned(self) -> Plan:
+        """Every motion the session has planned so far, in order, over all its runs (the
+        REPL's ``:plan``); a run's own motions are its result's ``plan``."""
+        from ..planning.plan import Plan
+
+        return Plan(tuple(self._interpreter.motions))
+
+    @property
+    def models(self) -> dict[str, ArmModel]:
+        """Per arm name, in the order the arms came to exist, the arm's kinematic model: its
+        joints and their limits (what ``almove.execution.validate`` checks samples against)."""
+        return {name: arm.model for name, arm in self._interpreter.arms.items()}
+
+    def names(self) -> set[str]:
+        """Every name a program can use now: the session's declarations and the predeclared
+        names (unit words, constants, ``barm`` and ``bhand``), lower case (the REPL completes them)."""
+        return self._checker.globals.visible_names()
 
     def _emit(self, text: str) -> None:
         self._output.append(text)

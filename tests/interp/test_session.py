@@ -39,3 +39,31 @@ def test_the_bytes_of_a_program_file_are_decoded_by_the_session():
     assert isinstance(error, StaticError) and error.filename == "latin1.al"
     assert error.source == 'print("caf\ufffd");\n'  # the line shown as best it decodes
     assert (error.span.line, error.span.column) == (1, 11)
+
+
+def test_planned_holds_every_motion_of_every_run_in_order():
+    session = almove.Session()
+    assert session.planned.motions == ()
+    session.run("arm a = onelink; move a to joints(30*deg) with duration = 1*seconds;")
+    second = session.run("move a to joints(60*deg) with duration = 2*seconds;")
+    assert [m.duration for m in session.planned.motions] == [1.0, 2.0]
+    assert session.planned.motions[1:] == second.plan.motions  # a run's plan is its own motions
+
+
+def test_models_gives_each_arm_s_model_with_its_limits():
+    session = almove.Session()
+    session.run("arm a = planar2r; move barm to here;")
+    models = session.models
+    assert list(models) == list(session.arms) and set(models) == {"a", "barm"}
+    assert models["a"] is session.arms["a"].model and models["a"].dof == 2
+    assert models["barm"].vmax.shape == (6,)
+
+
+def test_names_are_the_declarations_and_the_predeclared_names():
+    session = almove.Session()
+    assert {"barm", "bhand", "cm", "deg"} <= session.names()
+    assert "s" not in session.names()
+    session.run("scalar s;")
+    assert "s" in session.names()
+    session.check("scalar t;")  # a check changes nothing
+    assert "t" not in session.names()
