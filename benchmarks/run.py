@@ -46,7 +46,7 @@ from pathlib import Path
 import numpy as np
 
 import almove
-from almove.execution.validate import models_of, validate
+from almove.execution.validate import validate
 from almove.output.csv import write_csv
 
 HERE = Path(__file__).resolve().parent
@@ -107,7 +107,7 @@ def peer(name: str):
 
 
 def checked(session: almove.Session, result) -> str:
-    violations = validate(result, models_of(session))
+    violations = validate(result.trajectories, session.models)
     return "limits held" if not violations else f"{len(violations)} limit violations"
 
 
@@ -329,7 +329,7 @@ def bench_cartesian_timing(rows: list, count: int = 8) -> None:
                 steps = np.linalg.norm(np.diff(q, axis=0), axis=1)
                 q = q[np.concatenate([[True], steps > 1e-12])]
                 s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(q, axis=0), axis=1))])
-                arm = models_of(session)["barm"]
+                arm = session.models["barm"]
                 limits = [toppra.constraint.JointVelocityConstraint(np.stack([-arm.vmax, arm.vmax], axis=1)),
                           toppra.constraint.JointAccelerationConstraint(np.stack([-arm.amax, arm.amax], axis=1))]
                 solver = toppra.algorithm.TOPPRA(limits, ta.SplineInterpolator(s, q), gridpoints=np.linspace(0, s[-1], 2001))

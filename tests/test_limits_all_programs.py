@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 import almove
-from almove.execution.validate import models_of, validate
+from almove.execution.validate import validate
 from almove.lang.parser import decode_source
 
 PROGRAMS = Path(__file__).resolve().parent.parent / "programs"
@@ -51,6 +51,6 @@ def test_every_sample_is_within_the_limits(program):
         session, result = run_in_own_directory(program)
     except almove.AlmoveError as e:
         pytest.skip(f"ends in {type(e).__name__}: no Result to validate")
-    violations = validate(result, models_of(session))
+    violations = validate(result.trajectories, session.models)
     shown = "\n".join(map(str, violations[:10]))
     assert not violations, f"{len(violations)} samples beyond the limits, the first:\n{shown}"

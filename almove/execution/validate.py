@@ -7,7 +7,9 @@ motion ends and the next begins. Usage::
 
     session = almove.Session()
     result = session.run(source)
-    assert validate(result, models_of(session)) == []
+    assert validate(result.trajectories, session.models) == []
+
+It takes plain data (trajectories and models), so it sits below the session that makes them.
 
 Checked, per arm and sample: ``t``, ``q``, ``qd`` and ``qdd`` are finite; ``t`` increases
 strictly; ``qmin <= q <= qmax``, ``|qd| <= vmax`` and ``|qdd| <= amax`` per joint, within
@@ -36,15 +38,11 @@ from __future__ import annotations
 import enum
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..kinematics.model import ArmModel
 from .trajectory import Trajectory
-
-if TYPE_CHECKING:  # the session imports this package: no import cycle at run time
-    from ..interp.session import Result, Session
 
 POSITION_RTOL = 1e-9  # of max(1, qmax - qmin) [rad or m]
 RATE_RTOL = 1e-9  # of vmax [/s] or amax [/s^2]
@@ -93,17 +91,12 @@ class Violation:
         return text if self.limit is None else f"{text} {self.limit:.9g}"
 
 
-def models_of(session: Session) -> dict[str, ArmModel]:
-    """Per arm name, the model (with its limits) of every arm of ``session``."""
-    return {name: arm.model for name, arm in session.arms.items()}
-
-
-def validate(result: Result, models: Mapping[str, ArmModel]) -> list[Violation]:
-    """Every wrong sample of every arm's trajectory in ``result`` (a :class:`Result`), arm by
-    arm in the result's order, each arm's in sample order. ``models`` gives each arm's limits
-    (``models_of(session)``); raises KeyError for an arm it does not have."""
+def validate(trajectories: Mapping[str, Trajectory], models: Mapping[str, ArmModel]) -> list[Violation]:
+    """Every wrong sample of every arm's trajectory (per arm name, as a run's result holds
+    them), arm by arm in their order, each arm's in sample order. ``models`` gives each arm's
+    limits (a session's ``models``); raises KeyError for an arm it does not have."""
     violations: list[Violation] = []
-    for arm, trajectory in result.trajectories.items():
+    for arm, trajectory in trajectories.items():
         violations += validate_trajectory(arm, trajectory, models[arm])
     return violations
 

@@ -12,7 +12,7 @@ import pytest
 import almove
 from almove.execution.trajectory import Trajectory
 from almove.execution.validate import (
-    POSITION_RTOL, RATE_ATOL, RATE_RTOL, Kind, Quantity, Violation, models_of, validate,
+    POSITION_RTOL, RATE_ATOL, RATE_RTOL, Kind, Quantity, Violation, validate,
     validate_trajectory,
 )
 from almove.kinematics.builtin import build_model
@@ -147,16 +147,16 @@ def test_a_real_run_passes_against_its_own_arms():
     session = almove.Session()
     result = session.run(RUN)
     assert set(result.trajectories) == {"a"}
-    assert validate(result, models_of(session)) == []
+    assert validate(result.trajectories, session.models) == []
 
 
 def test_a_real_run_fails_against_tighter_limits():
     """The run reaches vmax (the second move is at full speed): at 90% of vmax it is too fast."""
     session = almove.Session()
     result = session.run(RUN)
-    model = models_of(session)["a"]
+    model = session.models["a"]
     tighter = {"a": model.with_limits(vmax=0.9 * model.vmax)}
-    found = validate(result, tighter)
+    found = validate(result.trajectories, tighter)
     assert found and {(v.arm, v.quantity) for v in found} == {("a", Quantity.VELOCITY)}
     assert all(abs(v.value) > abs(v.limit) for v in found)
 
@@ -164,4 +164,4 @@ def test_a_real_run_fails_against_tighter_limits():
 def test_an_arm_without_a_model_is_a_key_error():
     result = almove.Session().run(RUN)
     with pytest.raises(KeyError, match="'a'"):
-        validate(result, {})
+        validate(result.trajectories, {})

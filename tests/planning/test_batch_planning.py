@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 
 import almove
 from almove.errors import LimitError
-from almove.execution.validate import models_of, validate
+from almove.execution.validate import validate
 from almove.planning.plan import NCOEF, Segment, polynomial_ranges
 
 SETTINGS = dict(derandomize=True, database=None, deadline=None)
@@ -194,7 +194,7 @@ def test_default_duration_is_within_1_2x_of_toppra_and_keeps_the_limits(default_
     theirs = toppra_duration(np.vstack([HOME, vias]))  # the time-optimal timing of a spline path
     ours = result.plan.motions[-1].duration
     assert ours <= 1.2 * theirs, (ours, theirs)
-    assert validate(result, models_of(session)) == []
+    assert validate(result.trajectories, session.models) == []
 
 
 @settings(max_examples=12, **SETTINGS)
@@ -210,4 +210,4 @@ def test_a_fixed_duration_at_least_the_default_never_breaks_a_limit(default_moti
     except LimitError as e:  # pragma: no cover - the failure message is the report
         pytest.fail(f"with duration = {asked!r} s (default {result.plan.motions[-1].duration!r} s): {e}")
     assert math.isclose(planned.plan.motions[-1].duration, asked, rel_tol=1e-12)
-    assert validate(planned, models_of(session)) == []
+    assert validate(planned.trajectories, session.models) == []

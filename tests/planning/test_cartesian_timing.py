@@ -154,8 +154,7 @@ def test_free_time_near_topp_ra_and_time_optimal_within_three_percent(robot):
             tr = result.trajectories["barm"]
             m = result.plan.motions[-1]
             inside = (tr.t >= m.t0) & (tr.t <= m.t1)
-            from almove.execution.validate import models_of
-            model = models_of(session)["barm"]
+            model = session.models["barm"]
             sub = type("T", (), {"t": tr.t[inside], "q": tr.q[inside]})
             out.append(m.duration / _topp_ra_time(sub, model.vmax, model.amax))
     assert max(ratios) <= 1.6 and float(np.median(ratios)) <= 1.3

@@ -40,8 +40,7 @@ def test_via_points_take_topp_ras_time_on_the_same_path():
     spline = toppra.SplineInterpolator(s, q)
     session = almove.Session()
     session.run("move barm to barm;")
-    from almove.execution.validate import models_of
-    arm = models_of(session)["barm"]
+    arm = session.models["barm"]
     limits = [toppra.constraint.JointVelocityConstraint(np.stack([-arm.vmax, arm.vmax], axis=1)),
               toppra.constraint.JointAccelerationConstraint(np.stack([-arm.amax, arm.amax], axis=1))]
     theirs = toppra.algorithm.TOPPRA(limits, spline, gridpoints=np.linspace(0, path.length, 2001)).compute_trajectory()
