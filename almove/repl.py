@@ -1,12 +1,14 @@
 """``almove repl``: one persistent :class:`~almove.Session`, fed one input at a time.
 
-An input is run as soon as it is complete: a line that ends in the middle of a statement, a
-``begin ... end`` block, a comment or a string asks for another line. Errors are reported and
-the session goes on. When standard input is not a terminal no prompt or banner is printed, so
-piped output is exactly what the statements print.
+An input runs once its last statement has ended with its ``;`` (a block at its ``end``, when
+no ``else`` or ``until`` could follow): until then each line asks for another
+(:func:`almove.lang.parser.needs_more`). Errors are reported and the session goes on; Ctrl-C at
+a prompt drops the half-typed input. When standard input is not a terminal no prompt or banner
+is printed, so piped output is exactly what the statements print, and the exit status is that
+of the last error (:attr:`Repl.status`).
 
-Commands (a line starting with ``:``): ``:help``, ``:where``, ``:plan``, ``:reset``,
-``:save FILE``, ``:load FILE``, ``:quit``.
+Commands (a line starting with ``:``, at any prompt, also in the middle of an input):
+``:help``, ``:where``, ``:plan``, ``:reset``, ``:save FILE``, ``:load FILE``, ``:quit``.
 """
 
 from __future__ import annotations
@@ -14,10 +16,10 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TextIO
 
-from .errors import EXIT_OK, AlmoveError, render_diagnostic
+from .errors import EXIT_CANTCREAT, EXIT_NOINPUT, EXIT_OK, EXIT_USAGE, AlmoveError, render_diagnostic
 
 BANNER = ("almove interactive session. Statements end with ';'; a block runs at its 'end'.\n"
-          "Type :help for the commands, :quit (or end of input) to leave.\n")
+          "Type :help for the commands, :quit (or end of input) to leave; Ctrl-C drops a half-typed input.\n")
 HELP = """:help        this text
 :where       every arm's joint values and tool frame
 :plan        the motions planned so far
@@ -38,6 +40,10 @@ COMMANDS = (":help", ":where", ":plan", ":reset", ":save", ":load", ":quit")
 
 
 class Repl:
+    """One session fed line by line (:meth:`feed`). ``status`` is the exit status of the last
+    error: 65 static, 70 runtime, 66 a ``:load`` file that cannot be read, 73 a ``:save`` file
+    that cannot be written, 2 a command used wrongly; 0 while there has been none."""
+
     def __init__(self, stdout: TextIO, stderr: TextIO, *, max_steps: int, robot: str, view: bool = False):
         self.stdout, self.stderr = stdout, stderr
         self.max_steps, self.robot = max_steps, robot
@@ -57,6 +63,34 @@ class Repl:
         self.session = Session(self.robot, max_steps=self.max_steps, write=self.stdout.write,
                                report=self.stdout.write)
         self.history: list[str] = []  # the inputs that ran, for :save
+        self.pending: list[str] = []  # the lines of an input not yet complete
+
+    def feed(self, line: str) -> bool:
+        """One line of input (with its newline): a command, or AL that runs once its input is
+        complete. False after ``:quit``."""
+        from .lang.parser import needs_more
+
+        if is_command(line):
+            return self.command(line)
+        self.pending.append(line)
+        source = "".join(self.pending)
+        if not source.strip():
+            self.pending.clear()
+        elif not needs_more(source):
+            self.pending.clear()
+            self.run(source)
+        return True
+
+    def interrupt(self) -> None:
+        """Ctrl-C at a prompt: the half-typed input is dropped."""
+        self.pending.clear()
+
+    def finish(self) -> None:
+        """End of input: what is pending runs (an unfinished statement is reported as an error)."""
+        source = "".join(self.pending)
+        self.pending.clear()
+        if source.strip():
+            self.run(source)
 
     def run(self, source: str | bytes, filename: str = "<repl>") -> None:
         """Run one input (text, or a file's bytes) in the session; an error is reported."""
@@ -85,11 +119,12 @@ class Repl:
             close_viewer(self.viewer)
 
     def command(self, line: str) -> bool:
-        """Run a :command; False for :quit."""
+        """Run a :command; False for :quit (which drops a half-typed input)."""
         word, _, argument = line.strip().partition(" ")
         argument = argument.strip()
         match word:
             case ":quit" | ":q" | ":exit":
+                self.pending.clear()
                 return False
             case ":help":
                 self.stdout.write(HELP)
@@ -108,6 +143,7 @@ class Repl:
                 self.load(argument)
             case _:
                 self.stderr.write(f"unknown command {word}; :help lists them\n")
+                self.status = EXIT_USAGE
         return True
 
     def where(self) -> None:
@@ -123,9 +159,11 @@ class Repl:
     def save(self, path: str) -> None:
         if not path:
             self.stderr.write("usage: :save FILE\n")
+            self.status = EXIT_USAGE
             return
         if "\0" in path:
             self.stderr.write(f"cannot write '{_shown(path)}': a file name cannot contain a NUL byte\n")
+            self.status = EXIT_CANTCREAT
             return
         from .output.files import atomic_text
 
@@ -134,17 +172,24 @@ class Repl:
                 out.write("".join(self.history))
         except OSError as e:
             self.stderr.write(f"cannot write '{path}': {e.strerror}\n")
+            self.status = EXIT_CANTCREAT
             return
         self.stdout.write(f"saved {len(self.history)} input{'s' * (len(self.history) != 1)} to {path}\n")
 
     def load(self, path: str) -> None:
+        if not path:
+            self.stderr.write("usage: :load FILE\n")
+            self.status = EXIT_USAGE
+            return
         if "\0" in path:
             self.stderr.write(f"cannot read '{_shown(path)}': a file name cannot contain a NUL byte\n")
+            self.status = EXIT_NOINPUT
             return
         try:
             data = Path(path).read_bytes()
         except OSError as e:
             self.stderr.write(f"cannot read '{path}': {e.strerror}\n")
+            self.status = EXIT_NOINPUT
             return
         self.run(data, filename=path)  # the session decodes it (and locates an encoding error)
 
@@ -155,6 +200,12 @@ class Repl:
 
         names = set(KEYWORDS) | self.session.names() | set(BUILTIN_MODELS)
         return sorted(n for n in names if n.startswith(text.lower()))
+
+
+def is_command(line: str) -> bool:
+    """A line that starts with ':' is a command, at any prompt; ':=' is AL's assignment."""
+    text = line.lstrip()
+    return text.startswith(":") and not text.startswith(":=")
 
 
 def _shown(path: str) -> str:
@@ -172,33 +223,25 @@ def run_repl(stdin: TextIO, stdout: TextIO, stderr: TextIO, *, max_steps: int,
 
 
 def _loop(repl: Repl, stdin: TextIO, stdout: TextIO) -> int:
-    from .lang.parser import is_incomplete
-
     interactive = stdin.isatty()
     if interactive:
         _readline(repl)
         stdout.write(BANNER)
-    buffer: list[str] = []
     while True:
-        prompt = ("... " if buffer else "al> ") if interactive else ""
-        line = _read_line(stdin, stdout, prompt, interactive)
+        prompt = ("... " if repl.pending else "al> ") if interactive else ""
+        try:
+            line = _read_line(stdin, prompt, interactive)
+        except KeyboardInterrupt:
+            if not interactive:
+                raise
+            stdout.write("\n")  # as Python's REPL: the input is dropped, a fresh prompt
+            repl.interrupt()
+            continue
         if line is None:
+            repl.finish()
             break
-        if not buffer and line.lstrip().startswith(":"):
-            if not repl.command(line):
-                break
-            continue
-        buffer.append(line)
-        source = "".join(buffer)
-        if not source.strip():
-            buffer.clear()
-            continue
-        if is_incomplete(source):
-            continue
-        buffer.clear()
-        repl.run(source)
-    if buffer and "".join(buffer).strip():
-        repl.run("".join(buffer))  # end of input in the middle of a statement: reported like any error
+        if not repl.feed(line):
+            break
     if interactive:
         stdout.write("\n")
     return repl.status if not interactive else EXIT_OK
@@ -223,14 +266,12 @@ def _readline(repl: Repl) -> None:
     readline.parse_and_bind("tab: complete")
 
 
-def _read_line(stdin: TextIO, stdout: TextIO, prompt: str, interactive: bool) -> str | None:
+def _read_line(stdin: TextIO, prompt: str, interactive: bool) -> str | None:
+    """The next line, with its newline; None at the end of input. Ctrl-C raises KeyboardInterrupt."""
     if interactive:
         try:
             return input(prompt) + "\n"
         except EOFError:
             return None
-        except KeyboardInterrupt:
-            stdout.write("\n")
-            return ""
     line = stdin.readline()
     return line if line else None

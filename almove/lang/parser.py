@@ -81,6 +81,28 @@ def is_incomplete(source: str) -> bool:
     return False
 
 
+def needs_more(source: str) -> bool:
+    """True if the REPL should read another line before it runs ``source``: the text is a
+    prefix of a program (:func:`is_incomplete`), or it parses but its last statement has not
+    ended. A statement ends with its ``;``; a block also at its ``end`` (``coend``, or the label
+    after ``end``) when nothing but ``;`` could follow: after ``if c then begin ... end`` an
+    ``else`` could, after ``do begin ... end`` an ``until``. Text with no statement in it (blank,
+    comments) or with a syntax error needs no more: running it shows nothing, or the error."""
+    try:
+        parse(source)
+    except ParseError as e:
+        return e.at_end
+    tokens = list(_lark().lex(source))
+    if not tokens or tokens[-1].type == "SEMICOLON":
+        return False
+    last = tokens[-2] if tokens[-1].type == "STRING" and len(tokens) > 1 else tokens[-1]
+    if last.type not in ("END", "COEND"):
+        return True
+    interactive = _lark().parse_interactive(source)
+    interactive.exhaust_lexer()
+    return not interactive.accepts() <= {"SEMICOLON", "STRING", "$END"}
+
+
 # --- errors --------------------------------------------------------------------------------
 
 _TERMINAL_WORDS = {"NAME": "a name", "NUMBER": "a number", "STRING": "a string", "TYPE": "a type",

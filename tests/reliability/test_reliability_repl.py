@@ -120,7 +120,7 @@ def test_repl_loop_over_piped_input_never_raises(tmp_path_factory, lines):
     out, err = io.StringIO(), io.StringIO()
     with _inside(directory):
         status = run_repl(io.StringIO(script), out, err, max_steps=5000)
-    assert status in (0, 65, 70)
+    assert status in (0, 2, 65, 66, 70, 73)  # docs/commands.md, the REPL's exit status
     assert "Traceback" not in err.getvalue() and "Traceback" not in out.getvalue()
     for line in err.getvalue().splitlines():
         if ": error: " in line and not line.startswith(("cannot ", "unknown command", "usage: ")):
