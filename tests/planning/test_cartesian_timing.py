@@ -218,7 +218,7 @@ def test_departure_and_approach_legs_are_straight(lift, travel, turn):
     for segment, (a, b) in ((motion.segments[0], (0, 1)), (motion.segments[-1], (-2, -1))):
         inside = (tr.t >= segment.t0 - 1e-9) & (tr.t <= segment.t1 + 1e-9)
         points = tr.tool[inside]
-        start, end = points[0], points[-1]
+        start = points[0]
         direction = np.array([0.0, 0.0, 1.0])
         off = (points - start) - np.outer((points - start) @ direction, direction)
         assert np.abs(off).max() < 1e-9  # on the vertical line through the leg's end

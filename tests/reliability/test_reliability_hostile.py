@@ -69,7 +69,7 @@ RUNTIME = {
     "nan_in_an_acceleration": (f"scalar z; z <- 0; move barm to joints({SIDE}) with acceleration = z/z*rad/seconds^2 with profile = lspb;", "division by zero"),
     "inf_in_a_speed": ("move barm to pos(barm) + vector(5, 0, 0)*cm linearly with speed = 1e308*1e308*m/seconds;", "not a finite number"),
     "zero_speed": ("move barm to pos(barm) + vector(5, 0, 0)*cm linearly with speed = 0*m/seconds;", "positive, finite"),
-    "inf_speed_factor": (f"units deg; move barm to joints(10, 45, -180, 0, 45, 0) with speed_factor = 1e308*1e308;", "not a finite number"),
+    "inf_speed_factor": ("units deg; move barm to joints(10, 45, -180, 0, 45, 0) with speed_factor = 1e308*1e308;", "not a finite number"),
     "inf_hand_opening": ("open bhand to 1e308*1e308*cm;", "not a finite number"),
     "inf_link_length": ("arm a = planar2r(l1 = 1e308*1e308*m); move a to joints(10*deg, 10*deg);", "not a finite number"),
     "inf_arm_base": ("arm a = planar2r at frame(nilrot, vector(1e308*1e308, 0, 0)*m);", "not a finite number"),
