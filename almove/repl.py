@@ -19,7 +19,8 @@ from typing import TextIO
 from .errors import EXIT_CANTCREAT, EXIT_NOINPUT, EXIT_OK, EXIT_USAGE, AlmoveError, render_diagnostic
 
 BANNER = ("almove interactive session. Statements end with ';'; a block runs at its 'end'.\n"
-          "Type :help for the commands, :quit (or end of input) to leave; Ctrl-C drops a half-typed input.\n")
+          "Type :help for the commands, :quit (or end of input) to leave.\n"
+          "Ctrl-C drops a half-typed input.\n")
 HELP = """:help        this text
 :where       every arm's joint values and tool frame
 :plan        the motions planned so far
