@@ -129,7 +129,7 @@ def whole(recording: Recording) -> np.ndarray:
     parts = [recording.t[:, None]]
     for name in recording:
         tr = recording[name]
-        parts += [tr.q, tr.qd, tr.qdd, tr.tool, tr.hand[:, None]]
+        parts += [tr.q, tr.qd, tr.qdd, tr.tool, tr.tool_rotation, tr.hand[:, None]]
     return np.hstack(parts)
 
 
