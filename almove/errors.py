@@ -188,8 +188,9 @@ class PlanningError(ExecutionError):
 
 
 class Quantity(Enum):
-    """What a limit bounds."""
+    """What a limit bounds (and, for the validator, a sample's time stamp)."""
 
+    TIME = "time"
     POSITION = "position"
     VELOCITY = "velocity"
     ACCELERATION = "acceleration"

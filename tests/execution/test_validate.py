@@ -48,25 +48,25 @@ def test_a_clean_trajectory_passes(planar2r):
 def test_a_position_beyond_qmax_is_found(planar2r):
     bad = with_sample(rest_to_rest(planar2r), "q", (50, 1), 3.2)
     assert validate_trajectory("a", bad, planar2r) == [
-        Violation("a", Quantity.POSITION, Kind.BEYOND_LIMIT, 1, 50, 0.5, 3.2, np.pi)]
+        Violation(1, 0.5, 3.2, np.pi, Quantity.POSITION, Kind.BEYOND_LIMIT, 50, "a")]
 
 
 def test_a_position_below_qmin_names_the_lower_bound(planar2r):
     bad = with_sample(rest_to_rest(planar2r), "q", (10, 0), -4.0)
     (v,) = validate_trajectory("a", bad, planar2r)
-    assert (v.quantity, v.joint, v.value, v.limit) == (Quantity.POSITION, 0, -4.0, -np.pi)
+    assert (v.quantity, v.joint, v.value, v.bound) == (Quantity.POSITION, 0, -4.0, -np.pi)
 
 
 def test_a_velocity_beyond_vmax_is_found_with_its_sign(planar2r):
     bad = with_sample(rest_to_rest(planar2r), "qd", (120, 0), -2.5)
     assert validate_trajectory("a", bad, planar2r) == [
-        Violation("a", Quantity.VELOCITY, Kind.BEYOND_LIMIT, 0, 120, 1.2, -2.5, -2.0)]
+        Violation(0, 1.2, -2.5, -2.0, Quantity.VELOCITY, Kind.BEYOND_LIMIT, 120, "a")]
 
 
 def test_an_acceleration_beyond_amax_is_found(planar2r):
     bad = with_sample(rest_to_rest(planar2r), "qdd", (199, 1), 5.5)
     assert validate_trajectory("a", bad, planar2r) == [
-        Violation("a", Quantity.ACCELERATION, Kind.BEYOND_LIMIT, 1, 199, 1.99, 5.5, 5.0)]
+        Violation(1, 1.99, 5.5, 5.0, Quantity.ACCELERATION, Kind.BEYOND_LIMIT, 199, "a")]
 
 
 @pytest.mark.parametrize("name, quantity", [("q", Quantity.POSITION), ("qd", Quantity.VELOCITY),
@@ -75,7 +75,7 @@ def test_an_acceleration_beyond_amax_is_found(planar2r):
 def test_a_value_that_is_not_finite_is_found_once(planar2r, name, quantity, value):
     bad = with_sample(rest_to_rest(planar2r), name, (30, 0), value)
     (v,) = validate_trajectory("a", bad, planar2r)  # an inf is not also "beyond its limit"
-    assert (v.quantity, v.kind, v.joint, v.index, v.limit) == (quantity, Kind.NOT_FINITE, 0, 30, None)
+    assert (v.quantity, v.kind, v.joint, v.index, v.bound) == (quantity, Kind.NOT_FINITE, 0, 30, None)
 
 
 def test_a_time_that_is_not_finite_is_found(planar2r):
@@ -87,13 +87,13 @@ def test_a_time_that_is_not_finite_is_found(planar2r):
 def test_a_time_that_goes_back_is_found(planar2r):
     bad = with_sample(rest_to_rest(planar2r), "t", 40, 0.35)  # after 0.39 s
     assert validate_trajectory("a", bad, planar2r) == [
-        Violation("a", Quantity.TIME, Kind.NOT_INCREASING, None, 40, 0.35, 0.35, 0.39)]
+        Violation(None, 0.35, 0.35, 0.39, Quantity.TIME, Kind.NOT_INCREASING, 40, "a")]
 
 
 def test_a_repeated_time_is_found(planar2r):
     bad = with_sample(rest_to_rest(planar2r), "t", 40, 0.39)
     (v,) = validate_trajectory("a", bad, planar2r)
-    assert (v.kind, v.index, v.limit) == (Kind.NOT_INCREASING, 40, 0.39)
+    assert (v.kind, v.index, v.bound) == (Kind.NOT_INCREASING, 40, 0.39)
 
 
 def test_every_wrong_sample_is_found_in_sample_order(planar2r):
@@ -158,7 +158,7 @@ def test_a_real_run_fails_against_tighter_limits():
     tighter = {"a": model.with_limits(vmax=0.9 * model.vmax)}
     found = validate(result.trajectories, tighter)
     assert found and {(v.arm, v.quantity) for v in found} == {("a", Quantity.VELOCITY)}
-    assert all(abs(v.value) > abs(v.limit) for v in found)
+    assert all(abs(v.value) > abs(v.bound) for v in found)
 
 
 def test_an_arm_without_a_model_is_a_key_error():
