@@ -15,6 +15,7 @@ from ..kinematics.model import ArmModel, Kinematics
 from ..values.dimension import TIME
 from ..values.operations import compose
 from ..values.quantities import STATION, Frame, Joints, Scalar
+from .affixment import ToolNode
 from .models import joint_dimensions
 
 
@@ -37,6 +38,8 @@ class Arm:
         self._ik: InverseKinematics | None = None
         if self.q is None:
             self.q = self.model.home.copy()
+        #: The tool in the affixment forest: what is affixed to it moves with the arm.
+        self.node = ToolNode(self.name, self)
 
     @property
     def ik(self) -> InverseKinematics:
@@ -58,7 +61,7 @@ class Arm:
         return Joints(tuple(Scalar(float(v), d) for v, d in zip(self.q, dims)))
 
     def check_within_limits(self, q: np.ndarray, what: str, span: Span | None = None) -> None:
-        """A JointLimitError at ``span`` if ``q`` is outside the arm's position limits."""
+        """A JointLimitError (at ``span``) if q is outside the arm's joint limits."""
         inside = self.model.within_limits(q)
         for j in np.flatnonzero(~inside):
             unit = self.model.unit_of(j)

@@ -154,8 +154,7 @@ def test_free_time_near_topp_ra_and_time_optimal_within_three_percent(robot):
             tr = result.trajectories["barm"]
             m = result.plan.motions[-1]
             inside = (tr.t >= m.t0) & (tr.t <= m.t1)
-            from almove.execution.validate import models_of
-            model = models_of(session)["barm"]
+            model = session.models["barm"]
             sub = type("T", (), {"t": tr.t[inside], "q": tr.q[inside]})
             out.append(m.duration / _topp_ra_time(sub, model.vmax, model.amax))
     assert max(ratios) <= 1.6 and float(np.median(ratios)) <= 1.3
@@ -219,7 +218,7 @@ def test_departure_and_approach_legs_are_straight(lift, travel, turn):
     for segment, (a, b) in ((motion.segments[0], (0, 1)), (motion.segments[-1], (-2, -1))):
         inside = (tr.t >= segment.t0 - 1e-9) & (tr.t <= segment.t1 + 1e-9)
         points = tr.tool[inside]
-        start, end = points[0], points[-1]
+        start = points[0]
         direction = np.array([0.0, 0.0, 1.0])
         off = (points - start) - np.outer((points - start) @ direction, direction)
         assert np.abs(off).max() < 1e-9  # on the vertical line through the leg's end
