@@ -5,7 +5,7 @@
 non-rigid part is assigned directly, it stays affixed at its new relative pose. A change
 spreads along every affixment exactly once, so chains (C on B on A) move as one.
 
-The nodes are :class:`Cell`\ s: variables, and each arm's tool (:class:`ToolNode`, whose value
+The nodes are cells (:class:`Cell`): variables, and each arm's tool (:class:`ToolNode`, whose value
 is the tool frame), so that a part affixed to an arm is one more link of the forest.
 """
 
