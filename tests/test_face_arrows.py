@@ -54,3 +54,41 @@ def test_the_golden_tests_and_the_runner_do_not_import_the_command_line(name):
 def test_the_validator_imports_neither_the_session_nor_a_face():
     imported = _imported("execution/validate.py")
     assert not {m for m in imported if m.startswith(("almove.interp", "almove.cli", "almove.repl"))}
+
+
+#: The layers, top down (docs/commands.md, "Layout"): a package may import its own layer's
+#: modules and any layer below it. The one exception: planning plans within the limits that
+#: execution checks, through execution/limits.py, a leaf that imports only the errors.
+LAYERS = [
+    {"cli", "repl", "golden", "runner", "__main__"},
+    {"output"},
+    {"interp"},
+    {"lang"},
+    {"execution"},
+    {"planning"},
+    {"kinematics"},
+    {"values"},
+    {"errors", "__version__"},
+]
+ALLOWED_UPWARD = {("planning", "almove.execution.limits")}
+
+
+def _layer(package: str) -> int:
+    return next(i for i, layer in enumerate(LAYERS) if package in layer)
+
+
+@pytest.mark.parametrize("name", sorted(str(p.relative_to(PACKAGE)) for p in PACKAGE.rglob("*.py")
+                                        if p.parent != PACKAGE or p.name not in ("__init__.py",)))
+def test_imports_run_downwards(name):
+    own = Path(name).parts[0].removesuffix(".py")
+    upward = []
+    for module in _imported(name):
+        parts = module.split(".")
+        if parts[0] != "almove" or len(parts) < 2:
+            continue
+        target = parts[1]
+        if target in {"errors", "__version__"} or _layer(target) >= _layer(own):
+            continue
+        if not any(own == a and (module == m or module.startswith(m + ".")) for a, m in ALLOWED_UPWARD):
+            upward.append(module)
+    assert not upward, f"{name} imports a layer above it: {upward}"
