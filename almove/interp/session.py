@@ -44,12 +44,15 @@ def _no_motions() -> Plan:
 
 @dataclass
 class Result:
-    """What a run did: ``output`` (what the program printed), ``plan`` (the motions it planned)
-    and ``trajectories`` (per arm name: t, q, qd, qdd, tool, hand as numpy arrays)."""
+    """What a run did: ``output`` (what the program printed), ``plan`` (the motions it planned),
+    ``trajectories`` (per arm name: t, q, qd, qdd, tool, hand as numpy arrays) and ``units``
+    (the unit words the program's outermost ``units`` statement gives lengths and angles,
+    ``{"length": "m", "angle": "rad"}`` where it gives none: see almove.lang.units)."""
 
     output: str
     plan: Plan = field(default_factory=_no_motions)
     trajectories: dict[str, Trajectory] = field(default_factory=dict)
+    units: dict[str, str] = field(default_factory=lambda: {"length": "m", "angle": "rad"})
 
 
 class Session:
@@ -200,11 +203,12 @@ class Session:
                                    interp.current, hint="are its values finite and within reason? If they "
                                    "are, this is a bug in almove")
             raise error.located(filename, source, "".join(self._output)) from None
+        from ..lang.units import program_units
         from ..planning.plan import Plan
 
         plan = Plan(tuple(interp.motions[first_motion:]))
         trajectories = interp.trajectories() if sampling else {}
-        return Result("".join(self._output), plan, trajectories)
+        return Result("".join(self._output), plan, trajectories, program_units(program))
 
 
 #: Python frames allowed while parsing, checking and running (an AL procedure call takes about
