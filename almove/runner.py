@@ -84,7 +84,7 @@ def run_program(path: str, stdout: TextIO, stderr: TextIO, *, display_name: str 
             from .output.plot import write_plot
 
             with atomic_binary(plot) as out:
-                write_plot(out, result.trajectories, result.plan)
+                write_plot(out, result.trajectories, result.plan, session.models, result.units)
         if html:
             from .output.files import atomic_text
             from .output.viewer import static_html
