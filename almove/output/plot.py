@@ -69,6 +69,7 @@ _FONTS = {"font.size": 12, "axes.titlesize": 13, "axes.labelsize": 12, "xtick.la
 _SYMBOLS = {"degrees": "deg", "radians": "rad", "inch": "in", "inches": "in"}
 _QUANTITIES = (("position", "", 0), ("velocity", "/s", 1), ("acceleration", "/s²", 2))
 _LINE_LABEL = 0.8  # [in] the room a source-line label takes on the time axis
+_REACH = 1.0  # a limit farther from the curves than this times their span is off the scale
 _DASH = 4.0  # [line widths] the dashes of limit lines
 _TARGET_LABELS = 10  # the motions' ends are labelled with their lines up to this many motions
 
@@ -151,10 +152,11 @@ def _draw_arm(section, name: str, tr, motions: list[Motion], model: ArmModel, un
         for row, (quantity, per, order) in enumerate(_QUANTITIES):
             ax = section.add_subplot(grid[row, column], sharex=first)
             first = first or ax
-            values = (tr.q, tr.qd, tr.qdd)[order]
-            for j in group.joints:
-                ax.plot(tr.t, values[:, j] / group.size, color=colours[j], linewidth=1.5, gid=names[j])
-            _limit_lines(ax, model, group, quantity, colours, names)
+            values = (tr.q, tr.qd, tr.qdd)[order][:, list(group.joints)] / group.size
+            for j, column_values in zip(group.joints, values.T):
+                ax.plot(tr.t, column_values, color=colours[j], linewidth=1.5, gid=names[j])
+            limits = _limit_lines(ax, model, group, quantity, colours, names)
+            _fit(ax, values, limits, f"{group.symbol}{per}")
             _boundaries(ax, motions, labelled=row == 0, gap=gap)
             ax.set_ylabel(f"{quantity} [{group.symbol}{per}]")
             ax.grid(True, linewidth=0.4, alpha=0.6)
@@ -176,9 +178,11 @@ def _draw_arm(section, name: str, tr, motions: list[Motion], model: ArmModel, un
     _tool_path(section, grid, tr, motions, units)
 
 
-def _limit_lines(ax, model: ArmModel, group: _Group, quantity: str, colours: list, names: list[str]) -> None:
-    """The joints' limits as dashed lines in their colours. Joints that share a limit share its
-    line: their dashes alternate along it, so that each colour shows."""
+def _limit_lines(ax, model: ArmModel, group: _Group, quantity: str, colours: list,
+                 names: list[str]) -> list[float]:
+    """The joints' limits as dashed lines in their colours; returns their values. Joints that
+    share a limit share its line: their dashes alternate along it, so that each colour shows."""
+    drawn: list[float] = []
     bounds = {"position": (("lower", model.qmin, 1.0), ("upper", model.qmax, 1.0)),
               "velocity": (("lower", model.vmax, -1.0), ("upper", model.vmax, 1.0)),
               "acceleration": (("lower", model.amax, -1.0), ("upper", model.amax, 1.0))}[quantity]
@@ -194,6 +198,32 @@ def _limit_lines(ax, model: ArmModel, group: _Group, quantity: str, colours: lis
                 style = (2 * _DASH * (n - i), (_DASH, _DASH * (2 * n - 1)))
                 ax.axhline(value, color=colours[j], linewidth=1.3, linestyle=style,
                            gid=f"limit:{quantity}:{names[j]}:{side}", zorder=1.5)
+            drawn.append(value)
+    return drawn
+
+
+def _fit(ax, values: np.ndarray, limits: list[float], unit: str) -> None:
+    """The panel's vertical range: the curves' and every limit within _REACH times their
+    span of them; limits farther out stay off the scale, listed above the panel, so that
+    slow motions are not drawn as flat lines between far limits."""
+    finite = values[np.isfinite(values)]
+    if not finite.size:
+        return
+    lo, hi = float(finite.min()), float(finite.max())
+    span = hi - lo
+    if span <= 1e-12 * max(1.0, abs(lo), abs(hi)):  # nothing moves: the limits give the scale
+        return
+    near = [v for v in limits if lo - _REACH * span <= v <= hi + _REACH * span]
+    far = sorted(set(limits) - set(near))
+    lo, hi = min([lo, *near]), max([hi, *near])
+    pad = 0.05 * (hi - lo)
+    ax.set_ylim(lo - pad, hi + pad)
+    if far:
+        symmetric = all(-v in far for v in far)
+        shown = [f"±{v:.4g}" for v in far if v > 0] if symmetric else [f"{v:.4g}" for v in far]
+        text = ", ".join(shown if len(shown) <= 3 else [shown[0], "...", shown[-1]])
+        ax.set_title(f"limits off scale: {text} {unit}", loc="right", fontsize=_FONTS["xtick.labelsize"] - 1,
+                     color="0.3")
 
 
 def _boundaries(ax, motions: list[Motion], labelled: bool, gap: float) -> None:

@@ -111,6 +111,26 @@ def test_every_joint_has_dashed_limit_lines_in_its_colour_and_unit(mixed):
             assert limit.get_color() == curve.get_color()
 
 
+def test_limits_within_reach_are_in_view(mixed):
+    _, _, figure = mixed
+    acceleration = data_axes(figure)[2]
+    low, high = acceleration.get_ylim()
+    limits = [line.get_ydata()[0] for line in acceleration.get_lines() if line.get_gid().startswith("limit:")]
+    assert len(limits) == 10 and low < min(limits) and max(limits) < high
+    assert acceleration.get_title(loc="right") == ""
+
+
+def test_limits_far_beyond_a_slow_motion_are_off_the_scale_and_listed_above_it():
+    session, result = run("units deg;\narm p = planar2r from joints(0, 90);\n"
+                          "move p to joints(1, 89) with duration = 10*seconds;\n")
+    figure = plot.plot_figure(result.trajectories, result.plan, session.models, result.units)
+    velocity = data_axes(figure)[1]
+    vmax = session.arms["p"].model.vmax[0] / DEG
+    assert lines(figure, "limit:velocity:q1:upper")  # drawn, though off the scale
+    assert velocity.get_ylim()[1] < 0.1 * vmax
+    assert velocity.get_title(loc="right") == f"limits off scale: ±{vmax:.4g} deg/s"
+
+
 def test_motions_and_segments_are_marked_and_labelled_with_their_source_lines(mixed):
     _, result, figure = mixed
     first, second = result.plan.motions
