@@ -148,13 +148,14 @@ def _draw_arm(section, name: str, tr, motions: list[Motion], model: ArmModel, un
     width = WIDTH * (3 - len(groups)) / (2 + _LEGEND_COLUMN)  # [in] about, of a time axis
     gap = (tr.t[-1] - tr.t[0]) * _LINE_LABEL / width  # [s] source-line labels at least this far apart
     first = None
-    for g, (group, column) in enumerate(zip(groups, columns)):
+    for group, column in zip(groups, columns):
         for row, (quantity, per, order) in enumerate(_QUANTITIES):
             ax = section.add_subplot(grid[row, column], sharex=first)
             first = first or ax
             values = (tr.q, tr.qd, tr.qdd)[order][:, list(group.joints)] / group.size
             for j, column_values in zip(group.joints, values.T):
-                ax.plot(tr.t, column_values, color=colours[j], linewidth=1.5, gid=names[j])
+                ax.plot(tr.t, column_values, color=colours[j], linewidth=1.5, gid=names[j],
+                        marker="o" if len(tr.t) == 1 else None)  # an arm that never moved: one sample
             limits = _limit_lines(ax, model, group, quantity, colours, names)
             _fit(ax, values, limits, f"{group.symbol}{per}")
             _boundaries(ax, motions, labelled=row == 0, gap=gap)
@@ -264,7 +265,8 @@ def _tool_path(section, grid, tr, motions: list[Motion], units: Mapping[str, str
                 markeredgewidth=0.6, linestyle="none", gid="start", label="start")  # under an end there
         if len(vias):
             ax.plot(vias[:, 0] / size, vias[:, axis] / size, "D", color="tab:orange", markersize=marker - 1,
-                    markeredgecolor="black", markeredgewidth=0.6, linestyle="none", gid="via", label="via point")
+                    markeredgecolor="black", markeredgewidth=0.6, linestyle="none", gid="via", label="via point",
+                    zorder=2.2)  # over an end at the same point (an approach seen from above)
         if len(ends):
             ax.plot(ends[:, 0] / size, ends[:, axis] / size, "s", color="tab:red", markersize=marker,
                     markeredgecolor="black", markeredgewidth=0.6, linestyle="none", gid="end", label="motion end")
