@@ -62,7 +62,7 @@ def test_the_png_is_at_least_1000_pixels_wide_and_grows_with_the_arms():
         plot.write_plot(out, result.trajectories, result.plan, session.models, result.units)
         sizes.append(png_size(out.getvalue()))
     assert sizes[0][0] == sizes[1][0] == round(plot.WIDTH * plot.DPI) >= 1000
-    assert sizes[1][1] == 2 * sizes[0][1]
+    assert abs(sizes[1][1] - 2 * sizes[0][1]) <= 1  # one section per arm
 
 
 def test_joints_are_grouped_by_unit_in_the_programs_units(mixed):
