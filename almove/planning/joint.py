@@ -172,6 +172,12 @@ def _fit(req: JointMotionRequest, durations: np.ndarray, fixed: bool) -> _Built:
         segment = _segment_at(built, worst.time)
         pinned = bool(req.pinned) and segment < len(req.pinned) and req.pinned[segment] is not None
         stalled = len(history) >= 3 and factor > history[-3] * 0.999
+        if pinned and stalled and not fixed:
+            # Stretching the free segments alike does not cure a pinned segment whose end
+            # velocities its neighbours set (a spline's): their times are searched one by one.
+            searched = _search_free(req, durations)
+            if searched is not None:
+                return searched
         if pinned and (fixed or stalled):
             # Stretching the free segments does not help a segment whose own time is too short.
             raise _pinned_error(req, segment, worst)
@@ -184,6 +190,42 @@ def _fit(req: JointMotionRequest, durations: np.ndarray, fixed: bool) -> _Built:
     if req.pinned and segment < len(req.pinned) and req.pinned[segment] is not None:
         raise _pinned_error(req, segment, worst)
     raise PlanningError("the motion could not be fitted to the joint limits by stretching it", req.span)
+
+
+SEARCH_ROUNDS = 24
+SEARCH_STEPS = (0.5, 0.8, 1.25, 2.0)
+
+
+def _search_free(req: JointMotionRequest, durations: np.ndarray) -> _Built | None:
+    """Free segment times that fit the limits, by a search one segment at a time (each round
+    keeps the change that lowers the stretch needed most, and stretches all free segments
+    alike once that fits): None if none is found."""
+    pinned = np.array([p is not None for p in (req.pinned or [None] * req.segments)])
+    free = np.flatnonzero(~pinned)
+    best = durations
+    best_factor = _excess(req, _build(req, durations))[0]
+    for _ in range(SEARCH_ROUNDS):
+        trials = []
+        for i in free:
+            for step in SEARCH_STEPS:
+                trial = best.copy()
+                trial[i] *= step
+                built = _build(req, trial)
+                if built.infeasible is None:
+                    trials.append((_excess(req, built)[0], trial))
+        if not trials:
+            return None
+        factor, trial = min(trials, key=lambda ft: ft[0])
+        if factor >= best_factor * (1 - 1e-9):
+            return None
+        best, best_factor = trial, factor
+        if factor <= 1.0 + LIMIT_RTOL:
+            return _build(req, best)
+        stretched = _stretch(req, best, factor)
+        built = _build(req, stretched)
+        if _excess(req, built)[0] <= 1.0 + LIMIT_RTOL:
+            return built
+    return None
 
 
 def _segment_at(built: _Built, t: float) -> int:
