@@ -1,5 +1,5 @@
-"""Inverse kinematics: every branch of the PUMA's closed form, and damped least squares on
-Pinocchio for every other arm.
+"""Inverse kinematics: every branch of an arm's closed form (the PUMA 560, UR5 and Stanford arm:
+:mod:`almove.kinematics.closed_form`), and damped least squares on Pinocchio for every other arm.
 
 Targets are tool poses in the arm's base frame. What a target constrains follows the arm's
 :class:`~almove.kinematics.model.TaskSpace` (the whole pose for six joints or more, the
@@ -17,7 +17,8 @@ import pinocchio as pin
 
 from ..errors import IKError
 from .catalog import JointType
-from .model import ArmModel, ClosedForm, Kinematics, TaskSpace
+from .closed_form import ClosedFormIK, Family, solver
+from .model import ArmModel, Kinematics, TaskSpace
 
 POSITION_TOLERANCE = 1e-9  # [m]
 ORIENTATION_TOLERANCE = 1e-9  # [rad]
@@ -53,12 +54,14 @@ class InverseKinematics:
         self.max_iterations = max_iterations
         self.damping = damping
         self.restarts = restarts
+        #: The arm's closed form, if it has one.
+        self.closed_form: ClosedFormIK | None = None if kin.model.closed_form is None else solver(kin.model.closed_form)
 
     def solve(self, rot: np.ndarray, pos: np.ndarray, near: np.ndarray) -> np.ndarray:
         """The configuration inside the limits, nearest ``near``, whose tool is at the target."""
         near = np.asarray(near, dtype=float)
-        if self.model.closed_form is ClosedForm.PUMA:
-            candidates = puma_solutions(self.model, rot[None], pos[None])[0]
+        if self.closed_form is not None:
+            candidates = self.closed_form.solutions(rot[None], pos[None])[0]
             best = _nearest_valid(self.model, candidates, near)
             if best is not None:
                 err = residual(self.kin, best, rot, pos)
@@ -71,18 +74,19 @@ class InverseKinematics:
 
     def solve_all(self, rot: np.ndarray, pos: np.ndarray) -> np.ndarray:
         """Every closed-form solution (branches x dof; rows of NaN where a branch has none)."""
-        if self.model.closed_form is not ClosedForm.PUMA:
+        if self.closed_form is None:
             raise ValueError(f"{self.model.name} has no closed-form inverse kinematics")
-        return puma_solutions(self.model, rot[None], pos[None])[0]
+        return self.closed_form.solutions(rot[None], pos[None])[0]
 
     def solve_path(self, rots: np.ndarray, positions: np.ndarray, start: np.ndarray) -> np.ndarray:
         """Solve a sequence of poses, each on the branch nearest the previous solution."""
         out = np.empty((len(positions), self.model.dof))
         previous = np.asarray(start, dtype=float)
-        if self.model.closed_form is ClosedForm.PUMA:
+        form = self.closed_form
+        if form is not None:
             i = 0
             while i < len(positions):
-                every = puma_solutions(self.model, rots[i:i + 1], positions[i:i + 1])[0]
+                every = form.solutions(rots[i:i + 1], positions[i:i + 1])[0]
                 branch, best = _nearest(self.model, every, previous)
                 if branch is None:
                     error = self._failure(rots[i], positions[i], previous, "the target is out of reach")
@@ -91,10 +95,9 @@ class InverseKinematics:
                 # Along the path the same branch usually stays the nearest: follow it as far as
                 # it provably does, all those samples at once, then choose again.
                 window = slice(i, i + TRACK_WINDOW)
-                arm = puma_arm(rots[window], positions[window], branch // 4, (branch // 2) % 2)
-                count = _follow(self.model, arm, branch, best, out[i:],
-                                lambda k, i=i: puma_solutions(self.model, rots[i + k:i + k + 1],
-                                                              positions[i + k:i + k + 1])[0])
+                family = form.family(rots[window], positions[window], branch)
+                count = _follow(self.model, family, branch, best, out[i:],
+                                lambda k, i=i: form.solutions(rots[i + k:i + k + 1], positions[i + k:i + k + 1])[0])
                 previous = out[i + count - 1]
                 i += count
             return out
@@ -328,18 +331,19 @@ def _nearest_valid(model: ArmModel, candidates: np.ndarray, near: np.ndarray) ->
     return None if index is None else wrapped
 
 
-def _follow(model: ArmModel, arm, branch: int, first: np.ndarray, out: np.ndarray, candidates_at) -> int:
+def _follow(model: ArmModel, family: Family, branch: int, first: np.ndarray, out: np.ndarray,
+            candidates_at) -> int:
     """Write into ``out`` the samples (from the first, which is ``first``) for which following
-    ``branch`` of the PUMA's closed form gives what choosing the nearest valid solution one
-    sample after another would: each sample's branch value, wrapped near the one before, is the
-    nearest valid candidate. ``arm`` is puma_arm's answer for the branch's shoulder and elbow;
-    ``candidates_at(k)`` all eight solutions at sample k, for the samples where the other
-    branches cannot be ruled out cheaply. Returns how many samples (at least one)."""
-    both, other_q1, other_q3 = arm
-    path, flipped = both[:, branch % 2], both[:, 1 - branch % 2]
+    ``branch`` of a closed form gives what choosing the nearest valid solution one sample after
+    another would: each sample's branch value, wrapped near the one before, is the nearest valid
+    candidate. ``family`` is the closed form's pair holding the branch along the samples;
+    ``candidates_at(k)`` every solution at sample k, for the samples where the other branches
+    cannot be ruled out cheaply. Returns how many samples (at least one)."""
+    path, sibling = family.pair[:, branch % 2], family.pair[:, 1 - branch % 2]
+    revolute = np.array([kind is JointType.REVOLUTE for kind in model.joint_types])
     # The branch's values made continuous, starting from ``first`` (a whole-turn shift of it).
     run = np.where(np.isfinite(path), path, 0.0)
-    run = np.unwrap(run, axis=0) + (first - run[0])
+    run = np.where(revolute, np.unwrap(run, axis=0), run) + (first - run[0])
     out[0] = first
     if len(path) == 1:
         return 1
@@ -350,11 +354,12 @@ def _follow(model: ArmModel, arm, branch: int, first: np.ndarray, out: np.ndarra
     def turns(x):  # |x| up to whole turns: wrapping into the limits never brings an angle nearer
         return np.abs(x - TWO_PI * np.round(x * (1 / TWO_PI)))
 
-    # Lower bounds of how near the other seven branches can be: the other wrist in full, the other
-    # elbow by q3 alone, the other shoulder by q1 alone (a branch that does not reach: never).
-    bound = np.fmin(np.fmin(np.sum(turns(flipped[1:] - previous) ** 2, axis=-1),
-                            turns(other_q3[1:] - previous[:, 2]) ** 2),
-                    turns(other_q1[1:] - previous[:, 0]) ** 2)
+    # Lower bounds of how near the other branches can be: the sibling in full, every other pair
+    # by the one joint that tells it (a branch that does not reach: never).
+    bound = np.sum(np.where(revolute, turns(sibling[1:] - previous), np.abs(sibling[1:] - previous)) ** 2, axis=-1)
+    for joint, values in family.others:
+        gap = values[1:] - previous[:, joint]
+        bound = np.fmin(bound, (turns(gap) if revolute[joint] else np.abs(gap)) ** 2)
     nearest = ~(bound <= own_distance)  # (NaN: no other branch reaches)
     for k in np.flatnonzero(~nearest & valid):
         nearest[k] = _nearest(model, candidates_at(k + 1), previous[k])[0] == branch
@@ -362,102 +367,3 @@ def _follow(model: ArmModel, arm, branch: int, first: np.ndarray, out: np.ndarra
     count = 1 + (int(np.argmin(good)) if not good.all() else len(good))
     out[1:count] = own[:count - 1]
     return count
-
-
-# --- the PUMA 560's closed form --------------------------------------------------------------
-
-
-def puma_solutions(model: ArmModel, rots: np.ndarray, positions: np.ndarray) -> np.ndarray:
-    """All eight solutions (N x 8 x 6) for N tool poses of the PUMA 560 in its base frame, in
-    the order (shoulder, elbow, wrist) = (+,+,+), (+,+,-), (+,-,+), ... ; NaN where a branch
-    does not reach. Vectorised over the N poses.
-
-    With Robotics Toolbox's standard DH parameters the wrist centre is the tool point:
-    - q1 from ``px sin q1 - py cos q1 = d3`` (two shoulder branches),
-    - q3 from the distance of the wrist centre to the shoulder (two elbow branches),
-    - q2 from the direction to the wrist centre in the arm's plane,
-    - q4, q5, q6 from R36 = R03^T R = Rz(q4) Ry(-q5) Rz(q6) (two wrist branches).
-    """
-    rots = np.asarray(rots, dtype=float)
-    positions = np.asarray(positions, dtype=float)
-    n = len(positions)
-    # The four shoulder and elbow branches as one batch of 4n poses (one pass of numpy calls).
-    shoulder, elbow = np.repeat([0, 0, 1, 1], n), np.repeat([0, 1, 0, 1], n)
-    both, _, _ = puma_arm(np.tile(rots, (4, 1, 1)), np.tile(positions, (4, 1)), shoulder, elbow)
-    return both.reshape(4, n, 2, 6).transpose(1, 0, 2, 3).reshape(n, 8, 6)
-
-
-PUMA = dict(d1=0.67183, a2=0.4318, d3=0.15005, a3=0.0203, d4=0.4318)  # [m], Robotics Toolbox's Puma560
-
-
-def puma_arm(rots: np.ndarray, positions: np.ndarray, shoulder, elbow):
-    """One shoulder and elbow branch (0 or 1 each, or one per pose) of the PUMA's closed form
-    for N poses: (its two wrist solutions N x 2 x 6, NaN where the branch does not reach; q1 of
-    the other shoulder; q3 of the other elbow), the last two for bounding how near those
-    branches can be."""
-    d1, a2, d3, a3, d4 = (PUMA[k] for k in ("d1", "a2", "d3", "a3", "d4"))
-    n = len(positions)
-    px, py, pz = positions[:, 0], positions[:, 1], positions[:, 2] - d1
-    r = np.hypot(px, py)
-    phi = np.arctan2(py, px)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        s = np.arcsin(np.clip(d3 / r, -1.0, 1.0))
-        shoulder_ok = r >= d3 * (1 - 1e-12)
-        rho = math.hypot(a3, d4)
-        beta = math.atan2(d4, a3)
-        right, left = phi + s, phi + math.pi - s
-        q1, other_q1 = np.where(shoulder == 0, right, left), np.where(shoulder == 0, left, right)
-        c1, s1 = np.cos(q1), np.sin(q1)
-        u = c1 * px + s1 * py
-        v = pz
-        k = (u * u + v * v - a2 * a2 - a3 * a3 - d4 * d4) / (2 * a2)
-        elbow_ok = shoulder_ok & (np.abs(k) <= rho * (1 + 1e-12))
-        gamma = np.arccos(np.clip(k / rho, -1.0, 1.0))
-        up, down = gamma - beta, -gamma - beta
-        q3, other_q3 = np.where(elbow == 0, up, down), np.where(elbow == 0, down, up)
-        c3, s3 = np.cos(q3), np.sin(q3)
-        q2 = np.arctan2(v, u) - np.arctan2(a3 * s3 + d4 * c3, a2 + a3 * c3 - d4 * s3)
-        r36 = np.matmul(_puma_r03(q1, q2, q3).transpose(0, 2, 1), rots)  # R03^T R
-        out = np.empty((n, 2, 6))
-        for i_wr, wrist in enumerate(_zyz_minus(r36)):
-            for j, value in enumerate((q1, q2, q3, *wrist)):
-                out[:, i_wr, j] = value
-        out[~elbow_ok] = np.nan
-    return out, np.where(shoulder_ok, other_q1, np.nan), np.where(elbow_ok, other_q3, np.nan)
-
-
-def _puma_r03(q1, q2, q3) -> np.ndarray:
-    """R01 R12 R23 = Rz(q1) Rx(pi/2) Rz(q2 + q3) Rx(-pi/2) = Rz(q1) Ry(-(q2 + q3))."""
-    c1, s1 = np.cos(q1), np.sin(q1)
-    c23, s23 = np.cos(q2 + q3), np.sin(q2 + q3)
-    r = np.empty((len(q1), 3, 3))
-    r[:, 0, 0] = c1 * c23
-    r[:, 0, 1] = -s1
-    r[:, 0, 2] = -c1 * s23
-    r[:, 1, 0] = s1 * c23
-    r[:, 1, 1] = c1
-    r[:, 1, 2] = -s1 * s23
-    r[:, 2, 0] = s23
-    r[:, 2, 1] = 0.0
-    r[:, 2, 2] = c23
-    return r
-
-
-def _zyz_minus(r: np.ndarray):
-    """Both (q4, q5, q6) with R = Rz(q4) Ry(-q5) Rz(q6). q5 comes from atan2 (precise), q4 from
-    the third column, and q6 from what is left, M = (Rz(q4) Ry(-q5))^T R, so that the three
-    reproduce R even where q4 alone is ill-determined (q5 near 0). At the wrist singularity
-    (q5 = 0) q4 = 0 and q6 takes the whole turn."""
-    sb = np.hypot(r[:, 0, 2], r[:, 1, 2])
-    b = np.arctan2(sb, r[:, 2, 2])
-    a = np.where(sb < 1e-12, 0.0, np.arctan2(r[:, 1, 2], r[:, 0, 2]))
-    c4, s4 = np.cos(a), np.sin(a)
-    cb, sbeta = np.cos(b), np.sin(b)
-    # rows 0 and 1 of M = Ry(-q5)^T Rz(q4)^T R give cos and sin of q6
-    rz_t_r0 = c4 * r[:, 0, 0] + s4 * r[:, 1, 0]  # (Rz^T R)[0, 0]
-    rz_t_r1 = -s4 * r[:, 0, 0] + c4 * r[:, 1, 0]  # (Rz^T R)[1, 0]
-    m00 = cb * rz_t_r0 - sbeta * r[:, 2, 0]
-    m10 = rz_t_r1
-    yield a, -b, np.arctan2(m10, m00)
-    # The other wrist, q4 + pi and -q5: cos and sin of q4 change sign, and so do both of M's entries.
-    yield a + math.pi, b, np.arctan2(-m10, -m00)

@@ -20,7 +20,8 @@ from hypothesis import strategies as st
 
 from almove.errors import IKError
 from almove.kinematics.builtin import BUILTIN_MODELS, build_model
-from almove.kinematics.ik import InverseKinematics, _nearest_valid, puma_solutions
+from almove.kinematics.closed_form import solver
+from almove.kinematics.ik import InverseKinematics, _nearest_valid
 from almove.kinematics.model import Kinematics, TaskSpace
 from almove.kinematics.urdf import load_urdf
 
@@ -169,7 +170,7 @@ ELBOW_STRAIGHT = -math.atan2(0.4318, 0.0203)
 def sequential_puma(rots, positions, start):
     """The rule solve_path implements, applied one sample after another: (solutions, index of
     the first sample with no valid solution or None)."""
-    every = puma_solutions(PUMA, rots, positions)
+    every = solver(PUMA.closed_form).solutions(rots, positions)
     previous, out = np.asarray(start, float), []
     for i in range(len(positions)):
         best = _nearest_valid(PUMA, every[i], previous)
@@ -220,7 +221,7 @@ def test_puma_path_with_the_elbow_through_straight_changes_branch_and_stays_on_t
     rots, positions = KINS["puma560"].tool_poses(qs)
     got = PUMA_IK.solve_path(rots, positions, qs[0])
     np.testing.assert_allclose(got, qs, rtol=0, atol=1e-7)  # the straight elbow costs ~sqrt(eps)
-    every = puma_solutions(PUMA, rots, positions)
+    every = solver(PUMA.closed_form).solutions(rots, positions)
     elbow = [int(np.argmin(np.abs(every[i] - got[i]).max(axis=1))) // 2 % 2 for i in (0, 200)]
     assert elbow == [0, 1]
 

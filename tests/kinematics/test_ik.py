@@ -13,7 +13,8 @@ import pytest
 from almove.errors import IKError
 from almove.kinematics.builtin import BUILTIN_MODELS, build_model
 from almove.kinematics.catalog import JointType
-from almove.kinematics.ik import InverseKinematics, puma_solutions, wrap_into_limits
+from almove.kinematics.closed_form import solver
+from almove.kinematics.ik import InverseKinematics, wrap_into_limits
 from almove.kinematics.model import Kinematics, TaskSpace
 
 TWO_PI = 2 * math.pi
@@ -94,12 +95,12 @@ def test_puma_branches_are_distinct_and_ordered(puma):
         np.testing.assert_allclose(branches[k:k + 4, 0], branches[k, 0], atol=1e-12)
 
 
-def test_puma_solutions_is_vectorised(puma):
+def test_puma_closed_form_is_vectorised(puma):
     model, kin, ik = puma
     targets = puma_targets(model, kin, 5, seed=4)
     rots = np.array([t[1] for t in targets])
     positions = np.array([t[2] for t in targets])
-    every = puma_solutions(model, rots, positions)
+    every = solver(model.closed_form).solutions(rots, positions)
     assert every.shape == (5, 8, 6)
     for i, (_, rot, pos) in enumerate(targets):
         np.testing.assert_allclose(every[i], ik.solve_all(rot, pos), atol=1e-12)
@@ -192,7 +193,7 @@ def test_puma_solve_path_from_any_branch_follows_that_branch(puma):
     goal = start + np.array([0.2, -0.1, 0.15, 0.3, 0.2, -0.4])
     path = start + np.linspace(0, 1, 40)[:, None] * (goal - start)
     rots, positions = kin.tool_poses(path)
-    every = puma_solutions(model, rots, positions)
+    every = solver(model.closed_form).solutions(rots, positions)
     followed = 0
     for k in range(8):
         # only branches that stay inside the limits, continuously, along the whole path
