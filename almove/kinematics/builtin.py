@@ -96,7 +96,7 @@ def _ur5(p: dict[str, float]) -> ArmModel:
              DHLink(R, d=0.0823)]
     return _dh_arm("ur5", "Universal Robots UR5, 6R", links, qmin=[-math.pi] * 6, qmax=[math.pi] * 6,
                    vmax=[math.pi] * 6, amax=[10.0] * 6,
-                   home=np.array([0, -90, 90, -90, -90, 0]) * DEG, radius=0.045)
+                   home=np.array([0, -90, 90, -90, -90, 0]) * DEG, radius=0.045, closed_form=ClosedForm.UR5)
 
 
 def _stanford_arm(p: dict[str, float]) -> ArmModel:
@@ -112,7 +112,7 @@ def _stanford_arm(p: dict[str, float]) -> ArmModel:
     return _dh_arm("stanford_arm", "the Stanford arm (Scheinman), RRPRRR: the arm AL drove", links,
                    qmin=qmin, qmax=qmax, vmax=[1.5, 1.5, 0.5, 2.0, 2.0, 2.0],
                    amax=[5.0, 5.0, 2.0, 8.0, 8.0, 8.0],
-                   home=[0.0, 30 * DEG, 0.6, 0.0, 45 * DEG, 0.0], radius=0.04)
+                   home=[0.0, 30 * DEG, 0.6, 0.0, 45 * DEG, 0.0], radius=0.04, closed_form=ClosedForm.STANFORD)
 
 
 def _panda(p: dict[str, float]) -> ArmModel:

@@ -22,6 +22,8 @@ class ClosedForm(enum.Enum):
     """An analytic inverse kinematics that an arm's geometry admits (docs/robots.md, "Inverse kinematics")."""
 
     PUMA = "puma"  # the PUMA 560: eight solutions (shoulder, elbow, wrist)
+    UR5 = "ur5"  # the UR5: eight solutions (shoulder, wrist, elbow)
+    STANFORD = "stanford"  # the Stanford arm: four solutions (shoulder, wrist)
 
 
 class TaskSpace(enum.Enum):

@@ -9,6 +9,7 @@ differences, the built-in UR5 for its URDF twin, and, for paths, the rule solve_
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
@@ -39,6 +40,7 @@ SETTINGS = dict(derandomize=True, database=None, deadline=None)
 
 def _models() -> dict:
     out = {name: build_model(name) for name in BUILTIN_MODELS}
+    out["stanford_arm (numeric)"] = dataclasses.replace(out["stanford_arm"], closed_form=None)
     out["two_link.urdf"] = load_urdf(TWO_LINK, tip="tool0")
     out["ur5_dh.urdf"] = load_urdf(UR5_DH, tip="tool0")
     return out
@@ -305,7 +307,7 @@ def check_numeric_path(name: str, qs: np.ndarray) -> None:
         assert np.abs(np.diff(got, axis=0)).max() <= 3 * path_step + 1e-9
 
 
-@pytest.mark.parametrize("name", ["stanford_arm", "planar2r"])
+@pytest.mark.parametrize("name", ["stanford_arm (numeric)", "planar2r"])
 def test_numeric_solve_path_reaches_every_pose_continuously_inside_the_limits(name):
     @settings(max_examples=25, suppress_health_check=[HealthCheck.filter_too_much], **SETTINGS)
     @given(qs=numeric_paths(name))
@@ -381,7 +383,7 @@ def numeric_unreachable_paths(draw, name: str):
     return q, np.broadcast_to(rot, (n, 3, 3)).copy(), positions
 
 
-@pytest.mark.parametrize("name", ["stanford_arm", "planar2r"])  # ur5_dh.urdf: the fixed case below
+@pytest.mark.parametrize("name", ["stanford_arm (numeric)", "planar2r"])  # ur5_dh.urdf: the fixed case below
 def test_numeric_unreachable_path_names_the_first_unreachable_sample(name):
     kin = KINS[name]
 

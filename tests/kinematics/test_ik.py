@@ -3,6 +3,7 @@ for every other built-in, failures as IKError, and wrap_into_limits."""
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 
@@ -258,14 +259,21 @@ def test_puma_solve_fails_when_no_branch_is_inside_the_limits():
 
 
 def test_solve_all_is_only_for_the_closed_form():
-    ik = InverseKinematics(Kinematics(build_model("ur5")))
-    with pytest.raises(ValueError, match="ur5"):
+    ik = InverseKinematics(Kinematics(build_model("panda")))
+    with pytest.raises(ValueError, match="panda"):
         ik.solve_all(np.eye(3), np.array([0.3, 0.1, 0.4]))
 
 
 # --- damped least squares -------------------------------------------------------------------
 
-DLS_ARMS = ["ur5", "stanford_arm", "panda", "planar2r", "onelink", "oneslide"]
+DLS_ARMS = ["ur5 (numeric)", "stanford_arm (numeric)", "panda", "planar2r", "onelink", "oneslide"]
+
+
+def dls_model(name: str):
+    """The built-in model; ``NAME (numeric)`` is the arm without its closed form."""
+    if name.endswith(" (numeric)"):
+        return dataclasses.replace(build_model(name.split()[0]), closed_form=None)
+    return build_model(name)
 
 
 def task_error(model, kin, q, rot, pos) -> tuple[float, float]:
@@ -280,7 +288,7 @@ def task_error(model, kin, q, rot, pos) -> tuple[float, float]:
 
 @pytest.mark.parametrize("name", DLS_ARMS)
 def test_dls_round_trip(name):
-    model = build_model(name)
+    model = dls_model(name)
     kin = Kinematics(model)
     ik = InverseKinematics(kin)
     rng = np.random.default_rng(8)
@@ -302,7 +310,7 @@ def test_dls_round_trip(name):
 
 @pytest.mark.parametrize("name", DLS_ARMS)
 def test_dls_solve_path(name):
-    model = build_model(name)
+    model = dls_model(name)
     kin = Kinematics(model)
     ik = InverseKinematics(kin)
     rng = np.random.default_rng(9)

@@ -8,6 +8,8 @@ from typing import assert_never
 from ..model import ClosedForm
 from .base import ClosedFormIK, Family
 from .puma import Puma560
+from .stanford import StanfordArm
+from .ur5 import UR5
 
 __all__ = ["ClosedFormIK", "Family", "solver"]
 
@@ -17,5 +19,9 @@ def solver(kind: ClosedForm) -> ClosedFormIK:
     match kind:
         case ClosedForm.PUMA:
             return Puma560()
+        case ClosedForm.UR5:
+            return UR5()
+        case ClosedForm.STANFORD:
+            return StanfordArm()
         case _:
             assert_never(kind)
