@@ -2,7 +2,8 @@
 
 ``puma560``, ``ur5``, ``stanford_arm`` and ``panda`` have the kinematics of Robotics Toolbox for
 Python's ``models.DH.Puma560``, ``UR5``, ``Stanford`` and ``Panda``: the same DH parameters,
-joint position limits, base and tool. ``onelink``, ``oneslide`` and ``planar2r`` are the
+joint position limits, base and tool, except that the UR5's joints turn +-360 degrees as on the
+real arm (the toolbox's default is +-180). ``onelink``, ``oneslide`` and ``planar2r`` are the
 textbook examples. Velocity and acceleration limits are almove's documented defaults (the
 Panda's are Franka Emika's data sheet values).
 """
@@ -87,14 +88,15 @@ def _puma560(p: dict[str, float]) -> ArmModel:
 
 
 def _ur5(p: dict[str, float]) -> ArmModel:
-    # Robotics Toolbox's models.DH.UR5 (standard DH; its default joint limits of +-pi).
+    # Robotics Toolbox's models.DH.UR5 (standard DH); every joint turns +-360 degrees, as on the
+    # real arm (Universal Robots' UR5 data sheet), not the toolbox's default of +-180.
     links = [DHLink(R, d=0.089459, alpha=math.pi / 2),
              DHLink(R, a=-0.425),
              DHLink(R, a=-0.39225),
              DHLink(R, d=0.10915, alpha=math.pi / 2),
              DHLink(R, d=0.09465, alpha=-math.pi / 2),
              DHLink(R, d=0.0823)]
-    return _dh_arm("ur5", "Universal Robots UR5, 6R", links, qmin=[-math.pi] * 6, qmax=[math.pi] * 6,
+    return _dh_arm("ur5", "Universal Robots UR5, 6R", links, qmin=[-2 * math.pi] * 6, qmax=[2 * math.pi] * 6,
                    vmax=[math.pi] * 6, amax=[10.0] * 6,
                    home=np.array([0, -90, 90, -90, -90, 0]) * DEG, radius=0.045, closed_form=ClosedForm.UR5)
 

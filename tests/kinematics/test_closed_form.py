@@ -322,10 +322,10 @@ def test_solve_near_the_generating_configuration_returns_it(name):
     model, ik = ARMS[name], IKS[name]
     rng = np.random.default_rng(9)
     qs, rots, positions = targets(name, 100, seed=9, wrist_margin=0.1)
-    j, at = MEETING[name]
     for q, rot, pos in zip(qs, rots, positions):
-        if abs(math.sin(q[j] - at)) < 0.1:
-            continue  # where two branches meet, the other may be nearer
+        gaps = np.sort(np.abs(joint_diff(model, ik.solve_all(rot, pos), q)).max(axis=1))
+        if gaps[1] < 0.2:
+            continue  # near where two branches meet (elbow straight, wrist point on the shoulder's axis)
         near = np.clip(q + rng.normal(0, 0.02, 6), model.qmin, model.qmax)
         np.testing.assert_allclose(ik.solve(rot, pos, near), q, atol=1e-8)
 
@@ -350,6 +350,16 @@ def test_stanford_solve_takes_a_shoulder_step_of_0_6_degrees():
         goal[0] += 0.6 * DEG
         rot, pos = kin.tool_pose(goal)
         np.testing.assert_allclose(ik.solve(rot, pos, start), goal, atol=1e-8)
+
+
+def test_ur5_solve_uses_the_full_turns_of_its_joints():
+    # joints turn +-360 degrees: a reference near +300 degrees gets the solution there
+    kin, ik = KINS["ur5"], IKS["ur5"]
+    q = np.array([300 * DEG, -1.2, 1.1, -2.0, -1.3, -250 * DEG])
+    rot, pos = kin.tool_pose(q)
+    np.testing.assert_allclose(ik.solve(rot, pos, q + 0.05), q, atol=1e-8)
+    np.testing.assert_allclose(ik.solve(rot, pos, q - [TWO_PI, 0, 0, 0, 0, -TWO_PI]),
+                               q - [TWO_PI, 0, 0, 0, 0, -TWO_PI], atol=1e-8)
 
 
 # --- solve_path: branch following -------------------------------------------------------------------

@@ -297,6 +297,9 @@ def test_joint_limits_match_robotics_toolbox(rtb, name, cls):
     robot = getattr(rtb.models.DH, cls)()
     model = build_model(name)
     qlim = np.asarray(robot.qlim, dtype=float)
+    if name == "ur5":  # the real arm's joints turn +-360 degrees; the toolbox's default is +-180
+        np.testing.assert_allclose(qlim, [[-PI] * 6, [PI] * 6])
+        qlim = 2 * qlim
     assert qlim.shape == (2, model.dof)
     np.testing.assert_allclose(model.qmin, qlim[0], rtol=0, atol=1e-12)
     np.testing.assert_allclose(model.qmax, qlim[1], rtol=0, atol=1e-12)
