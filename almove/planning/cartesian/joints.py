@@ -161,20 +161,42 @@ class JointPath:
         return (q, *self.derivatives(s, q, state)[:2])
 
     def _branches(self, s: np.ndarray, q: np.ndarray) -> None:
-        i = find_branch_switch(self, s, q)
-        if i is not None:
+        jump = find_branch_switch(self, s, q)
+        if jump is not None:
+            i, blocked = jump
             segment, fraction = self.path.where(float(s[i]))
-            raise BranchSwitch(
-                f"the start and the goal are reachable only in different solution branches: the arm would "
-                f"have to jump from one to another {fraction:.0%} of the way {self.between(segment)}",
-                self.span, hint="move in joint space (leave out 'linearly'), or start in a configuration "
-                                "that can reach the goal")
+            message = (f"the start and the goal are reachable only in different solution branches: the arm would "
+                       f"have to jump from one to another {fraction:.0%} of the way {self.between(segment)}")
+            hint = "move in joint space (leave out 'linearly'), or start in a configuration that can reach the goal"
+            if blocked is not None:
+                # Craig's problem 3 as seeds/003 slide 7.42 poses it: joint limits restrict the branches.
+                j, bound = blocked
+                model = self.kin.model
+                lower = bound == model.qmin[j]
+                message += (f", where joint {j + 1} reaches its {'lower' if lower else 'upper'} limit of "
+                            f"{_amount(bound, model.unit_of(j))}")
+                low, high = model.qmin[j], model.qmax[j]
+                if model.unit_of(j) == "rad":
+                    low, high, unit = np.degrees(low), np.degrees(high), "deg"
+                else:
+                    unit = model.unit_of(j)
+                hint = (f"on the branch the arm is on, joint {j + 1} would leave its limits [{low:.6g}, {high:.6g}] "
+                        f"{unit}: {hint}, or widen the limits (qmin, qmax in the arm's declaration) if the arm allows it")
+            raise BranchSwitch(message, self.span, hint=hint)
 
 
-def find_branch_switch(joints: JointPath, s: np.ndarray, q: np.ndarray, threshold: float = 0.5) -> int | None:
-    """The index of the first grid point after which the IK solution jumps to another branch: a
-    joint step of more than ``threshold`` rad that does not shrink when the step is bisected (30
-    times); a fast but continuous change shrinks."""
+def _amount(value: float, unit: str) -> str:
+    degrees = f" ({np.degrees(value):.6g} deg)" if unit == "rad" else ""
+    return f"{value:.6g} {unit}{degrees}"
+
+
+def find_branch_switch(joints: JointPath, s: np.ndarray, q: np.ndarray,
+                       threshold: float = 0.5) -> tuple[int, tuple[int, float] | None] | None:
+    """Where the IK solution first jumps to another branch: (the index of the grid point after
+    which it does, the joint limit that forces it or None). A jump is a joint step of more than
+    ``threshold`` rad that does not shrink when the step is bisected (30 times); a fast but
+    continuous change shrinks. The branch the arm was on ends where it cannot go on: at the edge
+    of its reach, or where a joint reaches a limit and would go on past it, (joint, bound)."""
     steps = np.max(np.abs(np.diff(q, axis=0)), axis=1)
     for i in np.flatnonzero(steps > threshold):
         s_a, s_b, q_a, q_b = float(s[i]), float(s[i + 1]), q[i], q[i + 1]
@@ -184,14 +206,33 @@ def find_branch_switch(joints: JointPath, s: np.ndarray, q: np.ndarray, threshol
             try:
                 q_mid = joints.ik.solve(state.rot[0], state.pos[0], q_a)
             except IKError:
-                return int(i)
+                return int(i), None
             if np.max(np.abs(q_mid - q_a)) > np.max(np.abs(q_b - q_mid)):
                 s_b, q_b = s_mid, q_mid
             else:
                 s_a, q_a = s_mid, q_mid
         if np.max(np.abs(q_b - q_a)) > 0.1:
-            return int(i)
+            return int(i), _blocking_limit(joints, s_a, q_a)
     return None
+
+
+def _blocking_limit(joints: JointPath, s: float, q: np.ndarray) -> tuple[int, float] | None:
+    """(joint, bound) if the last configuration before a jump, q at s, has a joint at one of its
+    limits (to 1e-7 rad or m) that the path drives past it (q' points outward); else None."""
+    model = joints.kin.model
+    try:
+        rate = joints.derivatives(np.array([s]), q[None])[0][0]
+    except np.linalg.LinAlgError:
+        return None
+    for j in range(model.dof):
+        if abs(q[j] - model.qmin[j]) <= LIMIT_REACHED and rate[j] < 0:
+            return j, float(model.qmin[j])
+        if abs(q[j] - model.qmax[j]) <= LIMIT_REACHED and rate[j] > 0:
+            return j, float(model.qmax[j])
+    return None
+
+
+LIMIT_REACHED = 1e-7  # [rad or m]: a joint this near a limit before a branch jump is at it
 
 
 def rate_solver(jacobians: np.ndarray):
