@@ -48,7 +48,7 @@ class InverseKinematics:
     """Solves tool poses for one arm: ``solve(rot, pos, near)``."""
 
     def __init__(self, kin: Kinematics, *, max_iterations: int = 200, damping: float = 1e-3,
-                 restarts: int = 8):
+                 restarts: int = 32):
         self.kin = kin
         self.model = kin.model
         self.max_iterations = max_iterations
@@ -229,9 +229,10 @@ class InverseKinematics:
 
     # -- damped least squares on Pinocchio
     def _numeric(self, rot: np.ndarray, pos: np.ndarray, seed: np.ndarray, near: np.ndarray | None = None) -> np.ndarray:
-        """Damped least squares from ``seed`` (then from home, then from fixed random
-        configurations), the result shifted by whole turns as near ``near`` (default: the seed)
-        as the limits allow."""
+        """Damped least squares from ``seed``; only if that fails, from ``near`` (default: the
+        seed), the home pose and the arm's spread configurations (:meth:`spread`), in that
+        order, the same for every target. The result shifted by whole turns as near ``near`` as
+        the limits allow."""
         near = seed if near is None else near
         lo, hi = self.model.qmin, self.model.qmax
 
@@ -240,9 +241,7 @@ class InverseKinematics:
             if near is not seed:
                 yield near
             yield self.model.home
-            rng = np.random.default_rng(0)  # the same restarts for every target: a solve does not depend on the ones before
-            for _ in range(self.restarts):
-                yield rng.uniform(lo, hi)
+            yield from self.spread()
 
         best_q, best_err = near, (math.inf, math.inf)
         for start in seeds():
@@ -256,26 +255,81 @@ class InverseKinematics:
         raise self._failure(rot, pos, best_q, "damped least squares did not converge inside the "
                             "joint limits", best_err)
 
+    def spread(self) -> np.ndarray:
+        """The restarts of damped least squares: ``restarts`` configurations spread evenly over
+        the joint limits (the Halton sequence, a revolute joint's range taken as one turn at most
+        about its middle), the same for every call (restarts x dof)."""
+        if not hasattr(self, "_spread"):
+            lo, hi = self.model.qmin, self.model.qmax
+            revolute = np.array([kind is JointType.REVOLUTE for kind in self.model.joint_types])
+            middle, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
+            half = np.where(revolute, np.minimum(half, math.pi), half)
+            self._spread = middle - half + 2 * half * halton(self.restarts, self.model.dof)
+        return self._spread
+
     def _dls(self, rot: np.ndarray, pos: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, tuple[float, float]]:
+        """Damped least squares (Levenberg-Marquardt) from q: a step that makes the error smaller
+        is taken and the damping lowered tenfold, one that does not is refused and the damping
+        raised tenfold; no joint moves more than MAX_DLS_STEP in one step; a joint with a range
+        shorter than a turn is kept inside its limits, one that turns a full turn or more moves
+        freely (whole turns are taken off at the end). Stops at an error below 1e-12, when the
+        damping grows past MAX_DAMPING (no step helps: a local minimum or the edge of the
+        limits), when STALL_STEPS steps have not halved the error, or after ``max_iterations``
+        steps. (q, residual)."""
         model, kin = self.model, self.kin
         space = model.task_space
         rows = space.rows
         target = pin.SE3(rot, pos)
+        lo, hi = self._dls_bounds()
         lam2 = self.damping ** 2
-        for _ in range(self.max_iterations):
+
+        def error_at(q):
             current = kin.tool_se3(q)
             if space is TaskSpace.POSE:
-                error = pin.log6(current.actInv(target)).vector  # in the tool frame
-                jac = pin.Jlog6(current.actInv(target)) @ kin.jacobian(q, local=True)
-            else:
-                error = (pos - current.translation)
-                jac = kin.jacobian(q)[:3]
-            error, jac = error[rows], jac[rows]
-            if np.linalg.norm(error) < 1e-12:
+                miss = current.actInv(target)
+                return pin.log6(miss).vector[rows], miss  # in the tool frame
+            return (pos - current.translation)[rows], None
+
+        def jacobian_at(q, miss):
+            if space is TaskSpace.POSE:
+                return (pin.Jlog6(miss) @ kin.jacobian(q, local=True))[rows]
+            return kin.jacobian(q)[rows]
+
+        error, miss = error_at(q)
+        size = float(np.linalg.norm(error))
+        jac = None
+        sizes = []
+        for _ in range(self.max_iterations):
+            if size < 1e-12:
                 break
+            sizes.append(size)
+            if len(sizes) > STALL_STEPS and size > 0.5 * sizes[-1 - STALL_STEPS]:
+                break  # crawling (along a limit, or into a local minimum): a restart does better
+            if jac is None:
+                jac = jacobian_at(q, miss)
             step = jac.T @ np.linalg.solve(jac @ jac.T + lam2 * np.eye(len(error)), error)
-            q = np.clip(q + step, model.qmin, model.qmax)
+            largest = float(np.max(np.abs(step)))
+            if largest > MAX_DLS_STEP:
+                step *= MAX_DLS_STEP / largest
+            trial = np.clip(q + step, lo, hi)
+            trial_error, trial_miss = error_at(trial)
+            trial_size = float(np.linalg.norm(trial_error))
+            if trial_size < size:
+                q, error, miss, size, jac = trial, trial_error, trial_miss, trial_size, None
+                lam2 = max(0.1 * lam2, MIN_DAMPING ** 2)
+            else:
+                lam2 *= 10.0
+                if lam2 > MAX_DAMPING ** 2:
+                    break
         return q, residual(kin, q, rot, pos)
+
+    def _dls_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """The bounds damped least squares keeps each joint in: its limits, none for a revolute
+        joint whose range is a full turn or more."""
+        model = self.model
+        revolute = np.array([kind is JointType.REVOLUTE for kind in model.joint_types])
+        free = revolute & (model.qmax - model.qmin >= TWO_PI * (1 - 1e-12))
+        return np.where(free, -np.inf, model.qmin), np.where(free, np.inf, model.qmax)
 
     def _failure(self, rot, pos, q, reason: str, err: tuple[float, float] | None = None) -> IKError:
         err = err if err is not None else residual(self.kin, q, rot, pos)
@@ -283,9 +337,32 @@ class InverseKinematics:
 
 
 TRACK_WINDOW = 4096  # samples followed on one branch at a time
+MAX_DLS_STEP = 0.5  # [rad or m]: the largest joint step of one damped-least-squares iteration
+MIN_DAMPING, MAX_DAMPING = 1e-6, 1e3  # the range of damped least squares' damping
+STALL_STEPS = 25  # damped least squares gives up when this many steps have not halved the error
 KNOT_STRIDE = 50  # numeric IK along a path: samples solved one after another, the rest in batches
 NEWTON_STEPS = 6
 JUMP = 0.1  # [rad or m]: a step between samples at least this large, and ten times the usual, is a jump
+
+
+def halton(n: int, dims: int) -> np.ndarray:
+    """The first n points (from the second) of the Halton sequence in [0, 1)^dims: in dimension
+    j the radical inverse of the point's index in base the j-th prime (n x dims)."""
+    primes: list[int] = []
+    candidate = 2
+    while len(primes) < dims:
+        if all(candidate % p for p in primes):
+            primes.append(candidate)
+        candidate += 1
+    out = np.zeros((n, dims))
+    for j, base in enumerate(primes):
+        for i in range(n):
+            k, scale = i + 1, 1.0
+            while k:
+                scale /= base
+                out[i, j] += scale * (k % base)
+                k //= base
+    return out
 
 
 def rotation_vectors(rots: np.ndarray) -> np.ndarray:

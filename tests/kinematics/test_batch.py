@@ -366,7 +366,7 @@ def test_ur5_dh_solve_path_meets_the_numeric_tolerance():
 @st.composite
 def numeric_unreachable_paths(draw, name: str):
     """From the tool pose of a well-conditioned configuration inside the limits (a start where
-    damped least squares stalls makes the answer hinge on its random restarts: see
+    damped least squares stalls makes the answer hinge on its restarts: see
     test_planar2r_reachable_target_is_solved_on_every_call), straight away from the base's
     z axis in steps of 2 cm to 4 m from it (every arm here reaches less than 2 m), orientation
     held."""
