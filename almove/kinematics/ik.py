@@ -56,6 +56,7 @@ class InverseKinematics:
         self.restarts = restarts
         #: The arm's closed form, if it has one.
         self.closed_form: ClosedFormIK | None = None if kin.model.closed_form is None else solver(kin.model.closed_form)
+        self._spread: np.ndarray | None = None
 
     def solve(self, rot: np.ndarray, pos: np.ndarray, near: np.ndarray) -> np.ndarray:
         """The configuration inside the limits, nearest ``near``, whose tool is at the target."""
@@ -259,7 +260,7 @@ class InverseKinematics:
         """The restarts of damped least squares: ``restarts`` configurations spread evenly over
         the joint limits (the Halton sequence, a revolute joint's range taken as one turn at most
         about its middle), the same for every call (restarts x dof)."""
-        if not hasattr(self, "_spread"):
+        if self._spread is None:
             lo, hi = self.model.qmin, self.model.qmax
             revolute = np.array([kind is JointType.REVOLUTE for kind in self.model.joint_types])
             middle, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
@@ -268,14 +269,15 @@ class InverseKinematics:
         return self._spread
 
     def _dls(self, rot: np.ndarray, pos: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, tuple[float, float]]:
-        """Damped least squares (Levenberg-Marquardt) from q: a step that makes the error smaller
-        is taken and the damping lowered tenfold, one that does not is refused and the damping
-        raised tenfold; no joint moves more than MAX_DLS_STEP in one step; a joint with a range
-        shorter than a turn is kept inside its limits, one that turns a full turn or more moves
-        freely (whole turns are taken off at the end). Stops at an error below 1e-12, when the
-        damping grows past MAX_DAMPING (no step helps: a local minimum or the edge of the
-        limits), when STALL_STEPS steps have not halved the error, or after ``max_iterations``
-        steps. (q, residual)."""
+        """Damped least squares (Levenberg-Marquardt) from q, each step the resolved-rate step
+        dq = J^# dx of seeds/004 (slide "Resolved Motion Rate Control") with J J^T damped: a step
+        that makes the error smaller is taken and the damping lowered tenfold, one that does not
+        is refused and the damping raised tenfold; no joint moves more than MAX_DLS_STEP in one
+        step; a joint with a range shorter than a turn is kept inside its limits, one that turns
+        a full turn or more moves freely (whole turns are taken off at the end). Stops at an
+        error below 1e-12, when the damping grows past MAX_DAMPING (no step helps: a local
+        minimum or the edge of the limits), when STALL_STEPS steps have not halved the error, or
+        after ``max_iterations`` steps. (q, residual)."""
         model, kin = self.model, self.kin
         space = model.task_space
         rows = space.rows

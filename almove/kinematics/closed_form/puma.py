@@ -5,7 +5,7 @@ With Robotics Toolbox's standard DH parameters the wrist centre is the tool poin
 - q3 from the distance of the wrist centre to the shoulder (two elbow branches),
 - q2 from the direction to the wrist centre in the arm's plane,
 - q4, q5, q6 from R36 = R03^T R = Rz(q4) Ry(-q5) Rz(q6) (two wrist branches).
-(Craig, Introduction to Robotics, section 4.7, on the PUMA 560.)
+(Craig, Introduction to Robotics, ch. 4, the PUMA 560 example.)
 """
 
 from __future__ import annotations

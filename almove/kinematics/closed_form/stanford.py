@@ -3,7 +3,7 @@
 Standard DH as Robotics Toolbox's ``models.DH.Stanford``: RRP (the boom d3 along z2, with an
 offset a3 = 0.0203 m across it) and a spherical wrist whose centre is the tool point. After
 Paul (Robot Manipulators, 1981) and Spong, Hutchinson and Vidyasagar (Robot Modeling and
-Control, section 5.4), written for these frames: the wrist centre is
+Control: the spherical arm with a spherical wrist), written for these frames: the wrist centre is
 
     p = (c1 u - s1 e, s1 u + c1 e, d1 + d3 c2),  u = d3 s2,  e = d2 - a3,
 
