@@ -1,11 +1,11 @@
-"""AL's affixment: frames that move together (docs/language.md, section 7).
+"""AL's affixment: frames that move together (docs/language.md, section 7 "Affixment").
 
 ``affix A to B`` records A's pose relative to B. When B changes, A follows: A = B * rel. A
 ``rigid`` affixment works both ways: when A changes, B follows (B = A * inv(rel)). When a
 non-rigid part is assigned directly, it stays affixed at its new relative pose. A change
 spreads along every affixment exactly once, so chains (C on B on A) move as one.
 
-The nodes are :class:`Cell`\ s: variables, and each arm's tool (:class:`ToolNode`, whose value
+The nodes are cells (:class:`Cell`): variables, and each arm's tool (:class:`ToolNode`, whose value
 is the tool frame), so that a part affixed to an arm is one more link of the forest.
 """
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..errors import (AbortError, AffixmentError, ArithmeticFault, ArmParameterError, DeadlockError, ExecutionError,
+from ..errors import (AbortError, AffixmentError, ArithmeticFault, DeadlockError, ExecutionError,
                       JointLimitError, LimitError, PlanningError, Quantity, RuntimeDimensionError, Span,
                       StepLimitError, UninitializedError)
 from ..execution.executor import ArmState, SampleBudget, execute
@@ -66,12 +66,6 @@ class Thread:
     clock: float = 0.0
 
 
-def _limits_span(s: ast.ArmDecl) -> Span | None:
-    """The span of an arm declaration's parameters, else of the whole declaration."""
-    named = [a for a in s.args if a.name is not None]
-    return named[0].span.to(named[-1].span) if named and named[0].span else s.span
-
-
 def _deadlock(blocked: Blocked) -> DeadlockError:
     names = sorted({event.name for event, _ in blocked.waits})
     event, span = blocked.waits[0]
@@ -102,6 +96,11 @@ def _tool_poses(arm: Arm, qs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The tool's rotations and points in the station for each row of ``qs``."""
     rots, points = arm.kin.tool_poses(qs)
     return np.matmul(arm.base.rot, rots), points @ arm.base.rot.T + arm.base.pos
+
+
+_PARAMETER_HINT = ("the value comes from a procedure parameter without a dimension word; give it one, and "
+                   "the checker finds this before the program runs")
+_JOINTS_HINT = "an arm with revolute and prismatic joints has joint values of two dimensions: take one, as qd(a)[1]"
 
 
 class _Return(Exception):
@@ -240,7 +239,7 @@ class Interpreter:
             case ast.CallStmt(name, args):
                 closure = env.lookup(name.name)
                 try:
-                    yield from self._call(closure, [self._eval(a, env) for a in args], thread)
+                    yield from self._call(closure, self._arguments(closure, args, env), thread)
                 except _Return:
                     pass
             case ast.Print(args):
@@ -535,8 +534,14 @@ class Interpreter:
             env.cells[param.name.name] = Cell(param.name.name, value)
         yield from self._stmts((decl.body,), env, thread)
 
+    def _arguments(self, closure: Closure, args: tuple[ast.Expr, ...], env: Env) -> list:
+        """The values of a call's arguments; an arm parameter gets the arm itself (its name read
+        as a value is its tool frame) [ext]."""
+        return [self._value(env, a.name, a.span) if p.type is ast.TypeName.ARM else self._eval(a, env)
+                for p, a in zip(closure.decl.params, args)]
+
     def _call_function(self, e: ast.Call, closure: Closure, env: Env):
-        args = [self._eval(a, env) for a in e.args]
+        args = self._arguments(closure, e.args, env)
         try:
             for item in self._call(closure, args, Thread(self.thread.clock)):
                 if isinstance(item, Blocked):
@@ -572,13 +577,11 @@ class Interpreter:
         return self._cell(env, ident).value
 
     # -- expressions
-    def _arith(self, fn, a, b, span: Span | None):
+    def _arith(self, fn, a, b, span: Span | None, hint: str = _PARAMETER_HINT):
         try:
             return fn(a, b)
         except DimensionFault as e:
-            raise RuntimeDimensionError(str(e), span, hint="the value comes from a procedure parameter "
-                                        "without a dimension word; give it one, and the checker finds "
-                                        "this before the program runs") from None
+            raise RuntimeDimensionError(str(e), span, hint=hint) from None
         except ValueFault as e:
             raise ArithmeticFault(str(e), span) from None
         except FloatingPointError as e:  # numpy overflowed before the operation could check
@@ -600,6 +603,9 @@ class Interpreter:
             case ast.Coerce(operand, dim, unit):
                 return self._arith(lambda a, _: ops.coerce(a, dim, unit), self._eval(operand, env),
                                    None, e.span)
+            case ast.CoerceJoints(operand, dims, units):
+                dims = dims if dims is not None else self._here[-1][0].joint_dims()  # the arm being moved
+                return ops.coerce_joints(self._eval(operand, env), dims, dict(units))
             case ast.Negate(operand):
                 return ops.neg(self._eval(operand, env))
             case ast.Binary(op, left, right):
@@ -627,7 +633,10 @@ class Interpreter:
             case ast.Wrt(vec, frame):
                 return self._arith(ops.wrt, self._eval(vec, env), self._eval(frame, env), e.span)
             case ast.Magnitude(operand):
-                return ops.magnitude(self._eval(operand, env))
+                return self._arith(lambda a, _: ops.magnitude(a), self._eval(operand, env), None, e.span,
+                                   _JOINTS_HINT)
+            case ast.Index(operand, index):
+                return self._arith(ops.joint, self._eval(operand, env), self._eval(index, env), e.span, _JOINTS_HINT)
             case ast.Construct(ast.TypeName.JOINTS, (ast.Name(name),)) if \
                     isinstance(arm := self._value(env, name, e.span), Arm):
                 return arm.joints()
@@ -678,29 +687,19 @@ class Interpreter:
 
     # -- arms
     def _declare_arm(self, s: ast.ArmDecl, env: Env) -> Arm:
-        urdf, params, limits = None, {}, {}
-        dims = None
-        if s.model.name == "urdf":
-            tip = next((a.value.value for a in s.args if a.name is not None and a.name.name == "tip"), None)
-            urdf = (s.args[0].value.value, tip)
-        info = self.models.describe(s.model.name, urdf)
-        dims = info.joint_dims
-        for arg in s.args:
-            if arg.name is None or arg.name.name == "tip":
-                continue
-            value = self._eval(arg.value, env)
-            name = arg.name.name
-            if name in ("qmin", "qmax", "vmax", "amax"):
-                per = {"qmin": 0, "qmax": 0, "vmax": 1, "amax": 2}[name]
-                wanted = tuple(d / TIME**per for d in dims)
-                limits[name] = self._per_joint(value, wanted, f"the parameter '{name}'", arg.value.span)
+        """The arm of a checked declaration: its spec's expressions evaluated, its model built."""
+        spec = s.spec
+        dims = spec.info.joint_dims
+        params, limits = {}, {}
+        for setting in spec.settings:
+            value = self._eval(setting.value, env)
+            if setting.limit is not None:
+                wanted = tuple(d / TIME**setting.limit.per for d in dims)
+                limits[setting.name] = self._per_joint(value, wanted, f"the parameter '{setting.name}'",
+                                                       setting.value.span)
             else:
-                params[name] = value.value
-        try:
-            model = self.models.build(s.model.name, urdf, params, limits, s.name.name)
-        except (JointLimitError, ArmParameterError) as e:
-            e.span = _limits_span(s)
-            raise
+                params[setting.name] = value.value
+        model = self.models.build(spec.model, spec.urdf, params, limits, s.name.name, spec.span)
         base = STATION if s.at is None else self._eval(s.at, env)
         arm = Arm(s.name.name, model, base)
         if s.start is not None:
@@ -708,11 +707,7 @@ class Interpreter:
             what = "the start configuration"
         else:
             what = f"the home pose of {model.name} (give the start with `from joints(...)`)"
-        try:
-            arm.check_within_limits(arm.q, what)
-        except JointLimitError as e:
-            e.span = s.start.span if s.start is not None else s.span
-            raise
+        arm.check_within_limits(arm.q, what, s.start.span if s.start is not None else s.span)
         return arm
 
     def _per_joint(self, value, dims: tuple, what: str, span: Span | None) -> np.ndarray:

@@ -10,10 +10,13 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
-from typing import Union
+from typing import TYPE_CHECKING, Union
 
 from ..errors import Span
 from ..values.dimension import Dimension
+
+if TYPE_CHECKING:
+    from .arms import ArmSpec
 
 
 def _span() -> Span | None:
@@ -30,6 +33,7 @@ class TypeName(enum.Enum):
     STRING = "string"
     EVENT = "event"
     JOINTS = "joints"
+    ARM = "arm"  # of procedure parameters only [ext]; an arm is declared by `arm NAME = MODEL`
 
 
 class BinaryOp(enum.Enum):
@@ -161,6 +165,15 @@ class Magnitude:
 
 
 @dataclass(frozen=True)
+class Index:
+    """``J[i]``: entry ``i`` of the joints value ``J``, counted from 1 like q1..qN [ext]."""
+
+    operand: Expr
+    index: Expr
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
 class Call:
     """A built-in function (``sin``, ``pos``, ...) or a function procedure."""
 
@@ -190,8 +203,23 @@ class Coerce:
     span: Span | None = _span()
 
 
+@dataclass(frozen=True)
+class CoerceJoints:
+    """Inserted by the checker where a joints value meets the joints of an arm: entry i should
+    have dimension ``dims[i]``, and a dimensionless entry is multiplied by the unit of the
+    ``units`` statement in force for that dimension (``units``: (dimension, unit) pairs), as a
+    bare number in ``joints(...)`` written there would be. ``dims`` is None where the arm is
+    known only when the program runs (a procedure's arm parameter): the joints of the arm being
+    moved. Entries of other dimensions are left to the run-time check of the arm's joints."""
+
+    operand: Expr
+    dims: tuple[Dimension, ...] | None
+    units: tuple[tuple[Dimension, float], ...]
+    span: Span | None = _span()
+
+
 Expr = Union[Number, String, Boolean, Name, Here, Negate, Binary, Power, Compare, Logic, Not,
-             Wrt, Magnitude, Call, Construct, Coerce]
+             Wrt, Magnitude, Index, Call, Construct, Coerce, CoerceJoints]
 
 
 # --- statements ----------------------------------------------------------------------------
@@ -296,11 +324,15 @@ class ModelArg:
 
 @dataclass(frozen=True)
 class ArmDecl:
+    """``arm NAME = MODEL(ARGS) [at AT] [from START]``. The checker sets ``spec``: the model
+    and its parameters, read once (:mod:`almove.lang.arms`) and checked."""
+
     name: Ident
     model: Ident
     args: tuple[ModelArg, ...] = ()
     at: Expr | None = None
     start: Expr | None = None
+    spec: ArmSpec | None = field(default=None, repr=False, kw_only=True)
     span: Span | None = _span()
 
 

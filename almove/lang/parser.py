@@ -7,6 +7,7 @@ loaded once with Lark's LALR parser. No Lark type leaves this module: syntax err
 
 from __future__ import annotations
 
+import difflib
 import functools
 import math
 import sys
@@ -81,6 +82,28 @@ def is_incomplete(source: str) -> bool:
     return False
 
 
+def needs_more(source: str) -> bool:
+    """True if the REPL should read another line before it runs ``source``: the text is a
+    prefix of a program (:func:`is_incomplete`), or it parses but its last statement has not
+    ended. A statement ends with its ``;``; a block also at its ``end`` (``coend``, or the label
+    after ``end``) when nothing but ``;`` could follow: after ``if c then begin ... end`` an
+    ``else`` could, after ``do begin ... end`` an ``until``. Text with no statement in it (blank,
+    comments) or with a syntax error needs no more: running it shows nothing, or the error."""
+    try:
+        parse(source)
+    except ParseError as e:
+        return e.at_end
+    tokens = list(_lark().lex(source))
+    if not tokens or tokens[-1].type == "SEMICOLON":
+        return False
+    last = tokens[-2] if tokens[-1].type == "STRING" and len(tokens) > 1 else tokens[-1]
+    if last.type not in ("END", "COEND"):
+        return True
+    interactive = _lark().parse_interactive(source)
+    interactive.exhaust_lexer()
+    return not interactive.accepts() <= {"SEMICOLON", "STRING", "$END"}
+
+
 # --- errors --------------------------------------------------------------------------------
 
 _TERMINAL_WORDS = {"NAME": "a name", "NUMBER": "a number", "STRING": "a string", "TYPE": "a type",
@@ -138,6 +161,10 @@ def _syntax_error(e: lark.exceptions.UnexpectedInput, source: str) -> ParseError
             hint = f"is a '*' missing? A number takes a unit by multiplication: `2*{text}`"
         elif text == "<-":
             hint = "'<-' assigns; to compare with a negative number write '< -'"
+        elif token.type == "NAME" and (word := _near_keyword(text, e.expected)):
+            hint = f"did you mean '{word}'?"
+        elif token.type in ("TYPE", "ARM_WORD") and _in_parameters(source[:token.start_pos]):
+            hint = "parameter groups are separated by ';', as in `procedure go(arm a; frame f)`"
         elif token.type in ("NAME", "TYPE", "NUMBER", "STRING") or text.isalpha():
             hint = "is a ';' missing before it?" if e.expected & {"SEMICOLON"} else None
         message = f"unexpected {_describe_token(token)}"
@@ -145,6 +172,21 @@ def _syntax_error(e: lark.exceptions.UnexpectedInput, source: str) -> ParseError
             message += f"; expected {_join(expected)}"
         return _error(message, span, hint, False)
     return _error(str(e), Span(line, column, line, column + 1, pos, pos + 1), None, False)
+
+
+def _near_keyword(text: str, expected) -> str | None:
+    """The keyword that may come here nearest the name ``text`` (``linear``: ``linearly``)."""
+    words = {term.pattern.value for term in _lark().terminals if term.name in expected
+             and isinstance(term.pattern, lark.lexer.PatternStr) and term.pattern.value.isalpha()}
+    close = difflib.get_close_matches(text.lower(), sorted(words), n=1, cutoff=0.75)
+    return close[0] if close else None
+
+
+def _in_parameters(before: str) -> bool:
+    """Whether ``before`` (the text before a token) ends inside a procedure's parameter list
+    after a ','."""
+    head, word, params = before.lower().rpartition("procedure")
+    return bool(word) and "(" in params and ")" not in params and params.rstrip().endswith(",")
 
 
 @functools.cache
@@ -372,6 +414,10 @@ class _ToAst(Transformer_NonRecursive):
         return [ast.Param(_ident(n), _type(type_token), _ident(dim) if dim is not None else None,
                           span=_token_span(n)) for n in names]
 
+    def arm_param_group(self, meta, c):
+        _, *names = c
+        return [ast.Param(_ident(n), ast.TypeName.ARM, span=_token_span(n)) for n in names]
+
     # -- expressions
     def number(self, meta, c):
         value = float(c[0])
@@ -407,6 +453,9 @@ class _ToAst(Transformer_NonRecursive):
 
     def args(self, meta, c):
         return tuple(c)
+
+    def index(self, meta, c):
+        return ast.Index(c[0], c[1], span=_meta_span(meta))
 
     def magnitude(self, meta, c):
         return ast.Magnitude(c[0], span=_meta_span(meta))

@@ -1,4 +1,4 @@
-"""Operators and built-in functions on run-time values (LANGUAGE.md section 2).
+"""Operators and built-in functions on run-time values (docs/language.md, "Operators and functions").
 
 The checker has already matched kinds and dimensions; these functions still check dimensions
 (cheaply) because values from procedures whose parameters carry no dimension word are only
@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from .dimension import ANGLE, DIMENSIONLESS, LENGTH, Dimension
-from .quantities import (DimensionFault, Frame, Pose, Rot, Scalar, Trans, ValueFault, Vector,
+from .quantities import (DimensionFault, Frame, Joints, Pose, Rot, Scalar, Trans, ValueFault, Vector,
                          axis_angle, finite, rotation_about)
 
 
@@ -138,12 +138,33 @@ def norm(v: np.ndarray) -> float:
 
 
 def magnitude(a) -> Scalar:
+    """``|a|``: a vector's length, a scalar's absolute value, and for joints the largest
+    absolute entry (the fastest joint of ``|qd(barm)|``), whose entries need one dimension."""
     match a:
         case Vector(v, d):
             return Scalar(finite(norm(v)), d)
         case Scalar(x, d):
             return Scalar(abs(x), d)
+        case Joints(values):
+            dims = {v.dim for v in values}
+            if len(dims) > 1:
+                raise DimensionFault("|...| of joints is the largest of its entries, so they must have one "
+                                     "dimension, not " + " and ".join(sorted(d.describe() for d in dims)))
+            return Scalar(max(abs(v.value) for v in values), values[0].dim)
     raise ValueFault(f"cannot take the magnitude of {type(a).__name__}")
+
+
+def joint(a: Joints, i: Scalar) -> Scalar:
+    """``a[i]``: entry ``i`` of a joints value, counted from 1."""
+    if not i.dim.is_dimensionless:
+        raise DimensionFault(f"an index is a whole number, not {i.dim.describe()}")
+    if not (math.isfinite(i.value) and i.value == int(i.value)):
+        raise ValueFault(f"an index is a whole number, not {i.value:.9g}")
+    n = len(a.values)
+    if not 1 <= i.value <= n:
+        raise ValueFault(f"this joints value has {n} joint{'s' * (n != 1)}, counted from 1: there is no "
+                         f"joint {i.value:.9g}")
+    return a.values[int(i.value) - 1]
 
 
 def wrt(v: Vector, f) -> Vector:
@@ -191,6 +212,16 @@ def coerce(a: Scalar | Vector, dim: Dimension, unit: float | None):
             return Scalar(a.value * unit, dim)
         return Vector(a.xyz * unit, dim)
     raise DimensionFault(f"{a.dim.describe()} stands where {dim.describe()} is needed")
+
+
+def coerce_joints(a: Joints, dims: tuple[Dimension, ...], units: dict[Dimension, float]) -> Joints:
+    """``a`` where an arm's joints of dimensions ``dims`` are needed: a dimensionless entry
+    whose joint's dimension has a unit in ``units`` is in that unit. Anything else is left as it
+    is, for the arm's own check of its joint values."""
+    if len(a.values) != len(dims):
+        return a
+    return Joints(tuple(Scalar(v.value * units[d], d) if v.dim.is_dimensionless and d in units else v
+                        for v, d in zip(a.values, dims)))
 
 
 # --- built-in functions ----------------------------------------------------------------------

@@ -383,7 +383,7 @@ def test_sqrt_of_odd_dimension(src, text, what):
     assert_span(e, src, text)
 
 
-# --- dimensions: the first-assignment rule (LANGUAGE.md §2) ------------------------------------
+# --- dimensions: the first-assignment rule (docs/language.md §3) ------------------------------------
 
 
 @pytest.mark.parametrize(("src", "dim"), [
@@ -626,6 +626,8 @@ def test_here_outside_a_move():
     ("move barm to station with speed = 1*m/seconds;", "'with speed' applies to Cartesian motion"),
     ("move barm to station linearly with profile = trapezoid;",
      "a Cartesian motion times its path with cubic, quintic, lspb, lspb_exact or time_optimal, not trapezoid"),
+    ("move barm to station linearly with duration >= 2*seconds with speed = 1*m/seconds;",
+     "'with speed =' and 'with duration' both decide how long this motion takes: give one of them"),
 ])
 def test_cartesian_clause_errors(src, message):
     from almove.interp.models import ModelCatalog
@@ -635,6 +637,27 @@ def test_cartesian_clause_errors(src, message):
         checker.check(parse("print(1);\n" + src))
     assert info.value.message == message
     assert info.value.span.line == 2
+
+
+@pytest.mark.parametrize(("src", "text", "hint"), [
+    ("vector v; v <- xhat; print(v.unit);", "unit", "write `unit(v)`: '.' is the dot product of two vectors"),
+    ("frame f; f <- station; print(f.orient);", "orient", "write `orient(f)`: '.' is the dot product of two vectors"),
+    ("print(pos);", "pos", "call it: `pos(...)`"),
+])
+def test_a_function_used_as_a_value(src, text, hint):
+    e = error(src, NameResolutionError)
+    assert e.message == f"'{text}' is a function, not a value" and e.hint == hint
+    assert_span(e, src, text, 2 if src.count(text) > 1 else 1)
+
+
+def test_a_speed_bound_goes_with_a_duration():
+    from almove.interp.models import ModelCatalog
+
+    checker = Checker(ModelCatalog(), "puma560")
+    checker.check(parse("move barm to station linearly with speed <= 1*m/seconds with duration = 2*seconds;"))
+    with pytest.raises(ClauseError) as info:
+        checker.check(parse("move barm to station linearly with speed = 1*m/seconds with duration = 2*seconds;"))
+    assert info.value.hint == "to keep the tool's speed under a bound and fix the duration, write `with speed <= ...`"
 
 
 def test_arm_declarations_are_unsupported_without_arm_models():

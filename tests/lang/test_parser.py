@@ -220,7 +220,7 @@ def test_lines_are_counted_through_comments():
 # --- declarations ------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("type_name", list(TypeName))
+@pytest.mark.parametrize("type_name", [t for t in TypeName if t is not TypeName.ARM])  # `arm a = MODEL`
 def test_declaration_of_every_type(type_name):
     assert parse(f"{type_name.value} a;") == program(Decl(type_name, (I("a"),)))
 
@@ -499,7 +499,7 @@ def test_function_procedure_used_in_expression():
 
 
 @pytest.mark.parametrize("source, expected", [
-    # the seed forms (LANGUAGE.md section 8)
+    # the seed forms (docs/motion.md)
     ("move barm to c with duration = 3*seconds",
      Move(I("barm"), N("c"), clauses=(with_("duration", Relation.EQ, secs(3)),))),
     ("move barm to c linearly with duration = 3*seconds",
@@ -800,6 +800,14 @@ def test_parse_error_is_a_static_error():
     ("x <- 1;\ny <- 2 3;", 2, 8, "is a ';' missing before it?"),
     ("x <- 3 $ 4;", 1, 8, None),
     ("x <- a < b < c", 1, 12, None),
+    # a word near a keyword that may come there is a misspelt keyword, not a missing ';'
+    ("move barm to f linear;", 1, 16, "did you mean 'linearly'?"),
+    ("move barm to f whith duration = 2*seconds;", 1, 16, "did you mean 'with'?"),
+    ("procedure go(scalar a, frame f); print(a);", 1, 24,
+     "parameter groups are separated by ';', as in `procedure go(arm a; frame f)`"),
+    ("procedure go(arm a, frame f); move a to f;", 1, 21,
+     "parameter groups are separated by ';', as in `procedure go(arm a; frame f)`"),
+    ("frame a, scalar b;", 1, 10, None),
 ])
 def test_syntax_error_position_and_hint(source, line, column, hint):
     error = parse_error(source)
