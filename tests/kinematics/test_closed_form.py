@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pinocchio as pin
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from almove.errors import IKError
@@ -207,22 +207,29 @@ def test_stanford_branches_are_shoulder_wrist():
 # --- singularities and reach ----------------------------------------------------------------------
 
 
-def test_ur5_at_its_wrist_singularity_sets_q6_to_zero_and_still_reaches_the_pose():
+@pytest.mark.parametrize(("q", "stretched"), [([0.4, -1.2, 1.1, -0.5, 0.0, 0.7], False),
+                                             ([0.0, 0.0, 0.0, 0.0, 0.0, 0.0], False),  # elbow straight
+                                             ([0.0, 0.0, 0.0, 3 * math.pi / 2, 0.0, -math.pi], True),
+                                             ([1.0, -2.0, 2.5, 0.3, math.pi, 0.4], False)])
+def test_ur5_at_its_wrist_singularity_still_reaches_the_pose(q, stretched):
+    """Where joint 6's axis is parallel to joints 2 to 4 every q6 has its own q2 to q4; the one
+    chosen keeps the pose within the arm's reach, on each wrist branch a different one (but where
+    the arm reaches the pose stretched out with one q6 alone)."""
     kin, ik = KINS["ur5"], IKS["ur5"]
-    q = np.array([0.4, -1.2, 1.1, -0.5, 0.0, 0.7])
-    rot, pos = kin.tool_pose(q)
+    rot, pos = kin.tool_pose(np.array(q))
     every = ik.solve_all(rot, pos)
-    finite = every[np.all(np.isfinite(every), axis=1)]
-    assert len(finite) >= 4
     singular = 0
-    for b in finite:
+    for k in range(0, 8, 4):  # each shoulder
+        shoulder = every[k:k + 4]
+        if abs(math.sin(shoulder[0, 4])) >= 1e-12 or not np.isfinite(shoulder[0, 4]):
+            continue  # joint 6's axis parallel to joint 2's on this shoulder only
+        singular += 1
+        wrists = shoulder[[0, 2]]
+        assert np.all(np.isfinite(wrists))  # the pose came from a configuration: it is reached
+        assert (abs(wrapped(wrists[0, 5] - wrists[1, 5])) > 1e-6) != stretched
+    assert singular >= 1
+    for b in every[np.all(np.isfinite(every), axis=1)]:
         assert pose_error(kin, b, rot, pos) < POSE_TOL
-        if abs(math.sin(b[4])) < 1e-12:  # the shoulder on which joint 6's axis is parallel to joint 2's
-            singular += 1
-            assert b[5] == 0.0
-    assert singular >= 2
-    # (there joints 2 to 4 and 6 turn about parallel axes: a one-parameter family of solutions
-    # reaches the pose, of which the one with q6 = 0 is given)
 
 
 @pytest.mark.parametrize("name", list(ARMS))
@@ -240,15 +247,22 @@ def test_near_the_wrist_singularity_the_solutions_still_reach_the_pose(name, ang
     assert pose_error(kin, solution, rot, pos) < 1e-8
 
 
-def test_stanford_at_its_wrist_singularity_sets_q4_to_zero():
-    kin, ik = KINS["stanford_arm"], IKS["stanford_arm"]
-    q = np.array([0.3, 0.6, 0.7, 0.4, 0.0, -0.5])
+@pytest.mark.parametrize("q4, q6", [(0.4, -0.5), (-1.50671002, -1.69215125), (2.9, 2.8)])
+def test_stanford_at_its_wrist_singularity_splits_the_wrist_rotation(q4, q6):
+    """With q5 = 0 only q4 + q6 is fixed: each takes half (of it within +-180 degrees), so that
+    both stay within the wrist's +-170 degrees whatever the sum (q4 = 0 would leave q6 outside
+    for a sum beyond 170 degrees)."""
+    model, kin, ik = ARMS["stanford_arm"], KINS["stanford_arm"], IKS["stanford_arm"]
+    q = np.array([0.3, 0.6, 0.7, q4, 0.0, q6])
     rot, pos = kin.tool_pose(q)
     every = ik.solve_all(rot, pos)
     for b in every:
         assert pose_error(kin, b, rot, pos) < POSE_TOL
-    assert every[0, 3] == 0.0
-    np.testing.assert_allclose(every[0, 5], 0.4 - 0.5, atol=1e-12)  # q6 takes q4 + q6
+    half = wrapped(q4 + q6) / 2
+    np.testing.assert_allclose(every[0, [3, 5]], [half, half], atol=1e-12)
+    np.testing.assert_allclose(every[1, [3, 5]], [half + math.pi, half - math.pi], atol=1e-12)
+    solution = ik.solve(rot, pos, q)
+    assert model.within_limits(solution).all()
 
 
 def test_ur5_pose_out_of_reach_has_no_solution():
@@ -407,8 +421,12 @@ def joint_lines(draw, name):
 
 @pytest.mark.parametrize("name", ["ur5", "stanford_arm"])
 def test_solve_path_equals_the_nearest_valid_solution_sample_by_sample(name):
+    # the UR5 stretched out with its wrist singular (q6 = 0 there once lost the pose)
+    singular = np.array([[0.0, 0.0, 0.0, 3 * math.pi / 2, 0.0, -math.pi], [0.0] * 6])
+
     @settings(max_examples=40, **SETTINGS)
     @given(qs=joint_lines(name))
+    @example(qs=singular if name == "ur5" else ARMS[name].home[None])
     def check(qs):
         rots, positions = KINS[name].tool_poses(qs)
         expected, failed = sequential(name, rots, positions, qs[0])

@@ -13,7 +13,9 @@ so that
 - u = px cos q1 + py sin q1, and the boom d3 = |(u, pz - d1)| with q2 = atan2(u, pz - d1) (the
   mirror solution, q2 + pi with the boom at -d3, is left out: a boom does not extend backwards);
 - R36 = R03^T R = Rz(q4) Ry(q5) Rz(q6): two wrist branches, q5 >= 0 or <= 0; where q5 = 0 (the
-  wrist singularity) q4 is set to 0 and q6 takes the whole rotation.
+  wrist singularity) only q4 + q6 = theta is fixed: q4 and q6 each take half of it (theta in
+  (-180, 180] degrees: so both stay within the arm's +-170 degrees), and on the other wrist
+  branch q4 = theta / 2 + 180 and q6 = theta / 2 - 180 degrees.
 """
 
 from __future__ import annotations
@@ -27,6 +29,7 @@ from .wrist import zyz_minus
 
 D1, D2, A3 = 0.412, 0.154, 0.0203  # [m], Robotics Toolbox's Stanford
 E = D2 - A3  # [m]: how far the boom's axis passes the base's z axis
+TWO_PI = 2 * math.pi
 
 
 class StanfordArm(ClosedFormIK):
@@ -58,8 +61,14 @@ class StanfordArm(ClosedFormIK):
             r03[:, 1, 0], r03[:, 1, 1], r03[:, 1, 2] = -c1, s1 * c2, s1 * s2
             r03[:, 2, 0], r03[:, 2, 1], r03[:, 2, 2] = 0.0, -s2, c2
             r36 = np.matmul(r03.transpose(0, 2, 1), rots)
+            singular = np.hypot(r36[:, 0, 2], r36[:, 1, 2]) < 1e-12  # as zyz_minus decides
             out = np.empty((len(positions), 2, 6))
             for i_wr, (q4, minus_q5, q6) in enumerate(zyz_minus(r36)):
+                if singular.any():
+                    theta = q4 + q6
+                    half = 0.5 * (theta - TWO_PI * np.round(theta / TWO_PI))  # theta in [-pi, pi]
+                    turn = i_wr * math.pi
+                    q4, q6 = np.where(singular, half + turn, q4), np.where(singular, half - turn, q6)
                 for j, value in enumerate((q1, q2, d3, q4, -minus_q5, q6)):
                     out[:, i_wr, j] = value
             out[~shoulder_ok] = np.nan

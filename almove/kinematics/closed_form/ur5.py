@@ -8,8 +8,11 @@ axis of joints 2, 3 and 4):
   branches q1 = psi + asin(d4 / r) and psi + pi - asin(d4 / r);
 - z6 . z1 = cos q5, and |z6 - (z6 . z1) z1| = |sin q5|: two wrist branches, sin q5 >= 0 or <= 0;
 - x6 . z1 = sin q5 cos q6 and y6 . z1 = -sin q5 sin q6 give q6; where sin q5 = 0 (joint 6's axis
-  parallel to joints 2 to 4: the wrist singularity) q6 is set to 0 and joints 2 to 4 take the
-  whole rotation about that axis;
+  parallel to joints 2 to 4: the wrist singularity) every q6 reaches the pose with its own q2 to
+  q4, joint 4's origin p4 on a circle of radius d5 about p5 in the arm's plane: q6 is chosen so
+  that p4 is as far from the shoulder as p5 is, or as near that as the arm reaches (so that a
+  pose the arm reaches is never lost), one way round the circle on one wrist branch, the other
+  way on the other;
 - joint 4's origin p4 = p5 + d5 y5 and axis x4 = cos q5 x5 - sin q5 z6 leave the planar 3R
   problem of joints 2, 3 and 4: q2 + q3 + q4 from x4, q3 = +-acos(...) from the distance of p4
   to the shoulder (two elbow branches), q2 from its direction.
@@ -24,7 +27,8 @@ import numpy as np
 from .base import ClosedFormIK, Family
 
 D1, A2, A3, D4, D5, D6 = 0.089459, -0.425, -0.39225, 0.10915, 0.09465, 0.0823  # [m]
-SINGULAR = 1e-12  # |sin q5| below which the wrist is singular and q6 is set to 0
+SINGULAR = 1e-12  # |sin q5| below which the wrist is singular and q6 is chosen
+REACH = (abs(abs(A2) - abs(A3)), abs(A2) + abs(A3))  # [m]: how near and far joint 4 is from joint 2
 
 
 class UR5(ClosedFormIK):
@@ -59,7 +63,9 @@ class UR5(ClosedFormIK):
             s5 = sign * np.linalg.norm(z6 - c5[:, None] * z1, axis=1)
             q5 = np.arctan2(s5, c5)
             singular = np.abs(s5) < SINGULAR
-            q6 = np.where(singular, 0.0, np.arctan2(-sign * along_z1(y6), sign * along_z1(x6)))
+            q6 = np.arctan2(-sign * along_z1(y6), sign * along_z1(x6))
+            if singular.any():
+                q6 = np.where(singular, _singular_q6(p5, x6, y6, c1, s1, sign), q6)
             c6, s6 = np.cos(q6), np.sin(q6)
             x5 = c6[:, None] * x6 - s6[:, None] * y6
             y5 = s6[:, None] * x6 + c6[:, None] * y6
@@ -79,3 +85,24 @@ class UR5(ClosedFormIK):
                     out[:, i_el, j] = value
             out[~elbow_ok] = np.nan
         return Family(out, ((4, np.where(shoulder_ok, -q5, np.nan)), (0, np.where(shoulder_ok, other_q1, np.nan))))
+
+
+def _singular_q6(p5, x6, y6, c1, s1, sign) -> np.ndarray:
+    """q6 at the wrist singularity (z6 = +-z1): there y5 = sin q6 x6 + cos q6 y6 lies in the arm's
+    plane (axes x1 = (c1, s1, 0), y1 = (0, 0, 1) from joint 2), and p4 = p5 + d5 y5. The target
+    distance of p4 from joint 2 is rho: p5's own distance D, brought into the arm's reach and
+    into the circle's, |D - d5| to D + d5; y5 is p5's direction turned by the angle that puts p4
+    at rho, positive on wrist + and negative on wrist -."""
+    def plane(v):
+        return np.stack([c1 * v[:, 0] + s1 * v[:, 1], v[:, 2]], axis=1)
+
+    p = plane(p5 - np.array([0.0, 0.0, D1]))
+    x, y = plane(x6), plane(y6)
+    d = np.linalg.norm(p, axis=1)
+    rho = np.clip(np.clip(d, *REACH), np.abs(d - D5), d + D5)
+    cos = np.clip((rho * rho - d * d - D5 * D5) / (2 * D5 * np.maximum(d, 1e-300)), -1.0, 1.0)
+    angle = sign * np.arccos(cos)
+    ca, sa = np.cos(angle), np.sin(angle)
+    u = p / np.maximum(d, 1e-300)[:, None]
+    w = np.stack([ca * u[:, 0] - sa * u[:, 1], sa * u[:, 0] + ca * u[:, 1]], axis=1)  # y5 in the plane
+    return np.arctan2(np.sum(w * x, axis=1), np.sum(w * y, axis=1))
