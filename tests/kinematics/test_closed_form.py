@@ -421,12 +421,16 @@ def joint_lines(draw, name):
 
 @pytest.mark.parametrize("name", ["ur5", "stanford_arm"])
 def test_solve_path_equals_the_nearest_valid_solution_sample_by_sample(name):
-    # the UR5 stretched out with its wrist singular (q6 = 0 there once lost the pose)
-    singular = np.array([[0.0, 0.0, 0.0, 3 * math.pi / 2, 0.0, -math.pi], [0.0] * 6])
+    # through singular wrists where a fixed choice once lost the pose: the UR5 stretched out
+    # (q6 = 0), the Stanford arm with q4 + q6 beyond 170 degrees (q4 = 0)
+    singular = {"ur5": [[0.0, 0.0, 0.0, 3 * math.pi / 2, 0.0, -math.pi], [0.0] * 6],
+                "stanford_arm": [[0.0, 0.0, 0.7874, -1.85441233, -1.0, -2.59617726],
+                                 [0.0, 0.0, 0.7874, -1.50671002, 0.0, -1.69215125],
+                                 [0.0, 0.0, 0.7874, -1.15900771, 1.0, -0.78812524]]}[name]
 
     @settings(max_examples=40, **SETTINGS)
     @given(qs=joint_lines(name))
-    @example(qs=singular if name == "ur5" else ARMS[name].home[None])
+    @example(qs=np.array(singular))
     def check(qs):
         rots, positions = KINS[name].tool_poses(qs)
         expected, failed = sequential(name, rots, positions, qs[0])
