@@ -9,6 +9,7 @@ differences, the built-in UR5 for its URDF twin, and, for paths, the rule solve_
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
@@ -20,7 +21,8 @@ from hypothesis import strategies as st
 
 from almove.errors import IKError
 from almove.kinematics.builtin import BUILTIN_MODELS, build_model
-from almove.kinematics.ik import InverseKinematics, _nearest_valid, puma_solutions
+from almove.kinematics.closed_form import solver
+from almove.kinematics.ik import InverseKinematics, _nearest_valid
 from almove.kinematics.model import Kinematics, TaskSpace
 from almove.kinematics.urdf import load_urdf
 
@@ -38,6 +40,7 @@ SETTINGS = dict(derandomize=True, database=None, deadline=None)
 
 def _models() -> dict:
     out = {name: build_model(name) for name in BUILTIN_MODELS}
+    out["stanford_arm (numeric)"] = dataclasses.replace(out["stanford_arm"], closed_form=None)
     out["two_link.urdf"] = load_urdf(TWO_LINK, tip="tool0")
     out["ur5_dh.urdf"] = load_urdf(UR5_DH, tip="tool0")
     return out
@@ -169,7 +172,7 @@ ELBOW_STRAIGHT = -math.atan2(0.4318, 0.0203)
 def sequential_puma(rots, positions, start):
     """The rule solve_path implements, applied one sample after another: (solutions, index of
     the first sample with no valid solution or None)."""
-    every = puma_solutions(PUMA, rots, positions)
+    every = solver(PUMA.closed_form).solutions(rots, positions)
     previous, out = np.asarray(start, float), []
     for i in range(len(positions)):
         best = _nearest_valid(PUMA, every[i], previous)
@@ -220,7 +223,7 @@ def test_puma_path_with_the_elbow_through_straight_changes_branch_and_stays_on_t
     rots, positions = KINS["puma560"].tool_poses(qs)
     got = PUMA_IK.solve_path(rots, positions, qs[0])
     np.testing.assert_allclose(got, qs, rtol=0, atol=1e-7)  # the straight elbow costs ~sqrt(eps)
-    every = puma_solutions(PUMA, rots, positions)
+    every = solver(PUMA.closed_form).solutions(rots, positions)
     elbow = [int(np.argmin(np.abs(every[i] - got[i]).max(axis=1))) // 2 % 2 for i in (0, 200)]
     assert elbow == [0, 1]
 
@@ -304,7 +307,7 @@ def check_numeric_path(name: str, qs: np.ndarray) -> None:
         assert np.abs(np.diff(got, axis=0)).max() <= 3 * path_step + 1e-9
 
 
-@pytest.mark.parametrize("name", ["stanford_arm", "planar2r"])
+@pytest.mark.parametrize("name", ["stanford_arm (numeric)", "planar2r"])
 def test_numeric_solve_path_reaches_every_pose_continuously_inside_the_limits(name):
     @settings(max_examples=25, suppress_health_check=[HealthCheck.filter_too_much], **SETTINGS)
     @given(qs=numeric_paths(name))
@@ -363,7 +366,7 @@ def test_ur5_dh_solve_path_meets_the_numeric_tolerance():
 @st.composite
 def numeric_unreachable_paths(draw, name: str):
     """From the tool pose of a well-conditioned configuration inside the limits (a start where
-    damped least squares stalls makes the answer hinge on its random restarts: see
+    damped least squares stalls makes the answer hinge on its restarts: see
     test_planar2r_reachable_target_is_solved_on_every_call), straight away from the base's
     z axis in steps of 2 cm to 4 m from it (every arm here reaches less than 2 m), orientation
     held."""
@@ -380,7 +383,7 @@ def numeric_unreachable_paths(draw, name: str):
     return q, np.broadcast_to(rot, (n, 3, 3)).copy(), positions
 
 
-@pytest.mark.parametrize("name", ["stanford_arm", "planar2r"])  # ur5_dh.urdf: the fixed case below
+@pytest.mark.parametrize("name", ["stanford_arm (numeric)", "planar2r"])  # ur5_dh.urdf: the fixed case below
 def test_numeric_unreachable_path_names_the_first_unreachable_sample(name):
     kin = KINS[name]
 

@@ -3,6 +3,7 @@ for every other built-in, failures as IKError, and wrap_into_limits."""
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 
@@ -13,7 +14,8 @@ import pytest
 from almove.errors import IKError
 from almove.kinematics.builtin import BUILTIN_MODELS, build_model
 from almove.kinematics.catalog import JointType
-from almove.kinematics.ik import InverseKinematics, puma_solutions, wrap_into_limits
+from almove.kinematics.closed_form import solver
+from almove.kinematics.ik import InverseKinematics, wrap_into_limits
 from almove.kinematics.model import Kinematics, TaskSpace
 
 TWO_PI = 2 * math.pi
@@ -94,12 +96,12 @@ def test_puma_branches_are_distinct_and_ordered(puma):
         np.testing.assert_allclose(branches[k:k + 4, 0], branches[k, 0], atol=1e-12)
 
 
-def test_puma_solutions_is_vectorised(puma):
+def test_puma_closed_form_is_vectorised(puma):
     model, kin, ik = puma
     targets = puma_targets(model, kin, 5, seed=4)
     rots = np.array([t[1] for t in targets])
     positions = np.array([t[2] for t in targets])
-    every = puma_solutions(model, rots, positions)
+    every = solver(model.closed_form).solutions(rots, positions)
     assert every.shape == (5, 8, 6)
     for i, (_, rot, pos) in enumerate(targets):
         np.testing.assert_allclose(every[i], ik.solve_all(rot, pos), atol=1e-12)
@@ -192,7 +194,7 @@ def test_puma_solve_path_from_any_branch_follows_that_branch(puma):
     goal = start + np.array([0.2, -0.1, 0.15, 0.3, 0.2, -0.4])
     path = start + np.linspace(0, 1, 40)[:, None] * (goal - start)
     rots, positions = kin.tool_poses(path)
-    every = puma_solutions(model, rots, positions)
+    every = solver(model.closed_form).solutions(rots, positions)
     followed = 0
     for k in range(8):
         # only branches that stay inside the limits, continuously, along the whole path
@@ -257,14 +259,21 @@ def test_puma_solve_fails_when_no_branch_is_inside_the_limits():
 
 
 def test_solve_all_is_only_for_the_closed_form():
-    ik = InverseKinematics(Kinematics(build_model("ur5")))
-    with pytest.raises(ValueError, match="ur5"):
+    ik = InverseKinematics(Kinematics(build_model("panda")))
+    with pytest.raises(ValueError, match="panda"):
         ik.solve_all(np.eye(3), np.array([0.3, 0.1, 0.4]))
 
 
 # --- damped least squares -------------------------------------------------------------------
 
-DLS_ARMS = ["ur5", "stanford_arm", "panda", "planar2r", "onelink", "oneslide"]
+DLS_ARMS = ["ur5 (numeric)", "stanford_arm (numeric)", "panda", "planar2r", "onelink", "oneslide"]
+
+
+def dls_model(name: str):
+    """The built-in model; ``NAME (numeric)`` is the arm without its closed form."""
+    if name.endswith(" (numeric)"):
+        return dataclasses.replace(build_model(name.split()[0]), closed_form=None)
+    return build_model(name)
 
 
 def task_error(model, kin, q, rot, pos) -> tuple[float, float]:
@@ -279,7 +288,7 @@ def task_error(model, kin, q, rot, pos) -> tuple[float, float]:
 
 @pytest.mark.parametrize("name", DLS_ARMS)
 def test_dls_round_trip(name):
-    model = build_model(name)
+    model = dls_model(name)
     kin = Kinematics(model)
     ik = InverseKinematics(kin)
     rng = np.random.default_rng(8)
@@ -301,7 +310,7 @@ def test_dls_round_trip(name):
 
 @pytest.mark.parametrize("name", DLS_ARMS)
 def test_dls_solve_path(name):
-    model = build_model(name)
+    model = dls_model(name)
     kin = Kinematics(model)
     ik = InverseKinematics(kin)
     rng = np.random.default_rng(9)
