@@ -825,3 +825,19 @@ def test_trapezoid_minimum_time_is_ruckigs_time_optimum(dof, seed):
     trajectory = ruckig.Trajectory(dof)
     ruckig.Ruckig(dof).calculate(inp, trajectory)
     assert ours == pytest.approx(trajectory.duration, rel=1e-9)
+
+
+@pytest.mark.parametrize("c", [1.0, 1.1, 1.25])
+def test_a_spline_pinned_at_its_own_free_time_or_longer_is_planned(c):
+    """A spline's pinned segment gets its end velocities from its free neighbours: stretching
+    them alike once stalled a hair above the limit (0.500009 rad/s) and refused the pin as too
+    short, although the free motion itself has that segment time."""
+    lim = Limits(qmin=np.array([-100.0]), qmax=np.array([100.0]), vmax=np.array([0.5]), amax=np.array([1.0]),
+                 units=("rad",))
+    points = np.array([[0.0], [-1.0], [-2.0], [-1.5]])
+    free = plan(points, lim, Profile.SPLINE, sync=True, duration=free_spec(Profile.SPLINE, points, lim))
+    pin = c * free.segments[1].duration
+    m = plan(points, lim, Profile.SPLINE, sync=True, duration=DurationSpec(), pinned=[None, pin, None])
+    assert m.segments[1].duration == pytest.approx(pin, rel=1e-12)
+    _, qd, qdd = m.at(grid(m, 4000))
+    assert np.abs(qd).max() <= 0.5 * (1 + 1e-9) and np.abs(qdd).max() <= 1.0 * (1 + 1e-9)
