@@ -17,7 +17,8 @@ import pinocchio as pin
 
 from .catalog import BUILTIN_MODELS, P, R
 from .dh import DHLink, build_dh_model, trans
-from .model import ArmModel, ClosedForm, Segment, TaskSpace, segments_of
+from .model import ArmModel, ClosedForm, Paint, Segment, Shape, TaskSpace
+from .shapes import builtin_hand, builtin_shapes
 
 DEG = math.pi / 180.0
 HAND_MAX = 0.08  # [m], the default largest opening of a hand
@@ -37,7 +38,8 @@ def _dh_arm(name: str, description: str, links: list[DHLink], *, qmin, qmax, vma
                     qmin=np.asarray(qmin, float), qmax=np.asarray(qmax, float),
                     vmax=np.asarray(vmax, float), amax=np.asarray(amax, float),
                     home=np.asarray(home, float), task_space=task, hand_max=HAND_MAX,
-                    geometry=segments_of(model, radius), closed_form=closed_form,
+                    geometry=builtin_shapes(name, model, radius), hand_shape=builtin_hand(name),
+                    closed_form=closed_form,
                     joint_names=tuple(f"q{i + 1}" for i in range(len(links))))
 
 
@@ -59,8 +61,8 @@ def _oneslide(p: dict[str, float]) -> ArmModel:
                     pin_model=model, joint_types=(P,), qmin=np.array([-1.0]), qmax=np.array([1.0]),
                     vmax=np.array([1.0]), amax=np.array([10.0]), home=np.array([0.0]),
                     task_space=TaskSpace.POSITION, hand_max=HAND_MAX,
-                    geometry=(Segment(0, (-1.0, 0.0, 0.0), (1.0, 0.0, 0.0), 0.01),
-                              Segment(1, (0.0, 0.0, 0.0), (0.0, 0.0, 0.1), 0.03)),
+                    geometry=(Segment(0, (-1.0, 0.0, 0.0), (1.0, 0.0, 0.0), 0.01, Shape.BOX, Paint.BASE),
+                              Segment(1, (0.0, 0.0, 0.0), (0.0, 0.0, 0.1), 0.03, Shape.CAPSULE)),
                     joint_names=("q1",))
 
 

@@ -2,9 +2,11 @@
 
 :class:`ArmModel` holds what does not change while a program runs: the Pinocchio model, the
 tool frame, the joint types, the joint position [rad or m], velocity [rad/s or m/s] and
-acceleration [rad/s^2 or m/s^2] limits, the home configuration, the hand's largest opening [m]
-and simple link geometry for the viewer. :class:`Kinematics` owns a ``pinocchio.Data`` and
-computes forward kinematics and Jacobians of the tool frame, in the arm's base frame.
+acceleration [rad/s^2 or m/s^2] limits, the home configuration, the hand's largest opening [m],
+the link geometry the viewer draws (:class:`Segment`: capsules, cylinders and boxes on the
+arm's bodies; almove/kinematics/shapes.py has the built-in arms') and the hand's shape.
+:class:`Kinematics` owns a ``pinocchio.Data`` and computes forward kinematics and Jacobians of
+the tool frame, in the arm's base frame.
 """
 
 from __future__ import annotations
@@ -37,28 +39,92 @@ class TaskSpace(enum.Enum):
                 TaskSpace.PLANAR: slice(0, 2)}[self]
 
 
+class Shape(enum.Enum):
+    """The solid a :class:`Segment` is: drawn so, and (docs/robots.md, "Link geometry") the
+    shape collision checks will use."""
+
+    CAPSULE = "capsule"  # a cylinder with hemispherical ends (a sphere when start == end)
+    CYLINDER = "cylinder"  # flat ends
+    BOX = "box"  # a square prism, its sides 2 * radius
+
+
+class Paint(enum.Enum):
+    """What a :class:`Segment` is part of, which decides its colour in the viewer."""
+
+    LINK = "link"  # a link: the arm's own colour
+    JOINT = "joint"  # a joint's housing: dark
+    BASE = "base"  # what the arm stands on (pedestal, foot): grey
+
+
 @dataclass(frozen=True)
 class Segment:
-    """A cylinder from ``start`` to ``end`` [m] in the frame of joint ``joint`` (0: the base)."""
+    """A solid from ``start`` to ``end`` [m] of ``radius`` [m] (for a box, half its side), in
+    the frame of joint ``joint`` (0: the base), moving with that joint's body."""
 
     joint: int
     start: tuple[float, float, float]
     end: tuple[float, float, float]
     radius: float
+    shape: Shape = Shape.CYLINDER
+    paint: Paint = Paint.LINK
+
+
+@dataclass(frozen=True)
+class HandShape:
+    """How an arm's hand is drawn, in the tool frame [m]: two fingers ``finger_length`` long
+    along the tool's z axis, their tips at z = ``tip``, ``finger_width`` wide along x and
+    ``finger_thickness`` thick along y, their inner faces the hand's opening apart along y; a
+    palm ``palm_depth`` deep behind them (none if 0), ``palm_width`` wide along y (0: as wide
+    as the fingers at the hand's largest opening)."""
+
+    tip: float = 0.02
+    finger_length: float = 0.06
+    finger_width: float = 0.02
+    finger_thickness: float = 0.012
+    palm_depth: float = 0.015
+    palm_width: float = 0.0
+
+
+_AXES = {"X": (1.0, 0.0, 0.0), "Y": (0.0, 1.0, 0.0), "Z": (0.0, 0.0, 1.0)}
+
+
+def _joint_axis(joint) -> tuple[np.ndarray, bool] | None:
+    """A joint's axis in its own frame and whether it turns (True) or slides (False); None for
+    joints of other kinds."""
+    kind = joint.shortname()
+    if kind.startswith("JointModelR") and kind[-1] in _AXES and len(kind) == len("JointModelRX"):
+        return np.array(_AXES[kind[-1]]), True
+    if kind.startswith("JointModelP") and kind[-1] in _AXES and len(kind) == len("JointModelPX"):
+        return np.array(_AXES[kind[-1]]), False
+    if kind in ("JointModelRevoluteUnaligned", "JointModelPrismaticUnaligned"):
+        return np.asarray(joint.extract().axis, dtype=float), kind.startswith("JointModelR")
+    return None
 
 
 def segments_of(model: pin.Model, radius: float) -> tuple[Segment, ...]:
-    """Link geometry for the viewer: a cylinder from each joint's parent to the joint, and from
-    the tool's joint to the tool point, each in the parent joint's frame."""
-    segments = []
+    """Link geometry read off a model's joints: a foot under the base; a capsule of ``radius``
+    [m] from each joint's parent to the joint, and from the tool's joint to the tool point, each
+    in the parent joint's frame; a housing at each joint (a cylinder along a revolute joint's
+    axis, a box along a prismatic one's, a ball otherwise)."""
+    segments = [Segment(0, (0.0, 0.0, -0.01), (0.0, 0.0, 0.01), 3 * radius, Shape.CYLINDER, Paint.BASE)]
     for j in range(1, model.njoints):
         end = model.jointPlacements[j].translation
         if np.linalg.norm(end) > 1e-9:
-            segments.append(Segment(int(model.parents[j]), (0.0, 0.0, 0.0), tuple(map(float, end)), radius))
+            segments.append(Segment(int(model.parents[j]), (0.0, 0.0, 0.0), tuple(map(float, end)), radius,
+                                    Shape.CAPSULE))
     tool = model.frames[model.getFrameId("tool")]
     if np.linalg.norm(tool.placement.translation) > 1e-9:
         segments.append(Segment(int(tool.parentJoint), (0.0, 0.0, 0.0),
-                                tuple(map(float, tool.placement.translation)), radius))
+                                tuple(map(float, tool.placement.translation)), radius, Shape.CAPSULE))
+    for j in range(1, model.njoints):
+        axis = _joint_axis(model.joints[j])
+        if axis is None:
+            segments.append(Segment(j, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), 1.25 * radius, Shape.CAPSULE, Paint.JOINT))
+            continue
+        half = 1.4 * radius * axis[0]
+        shape = Shape.CYLINDER if axis[1] else Shape.BOX
+        segments.append(Segment(j, tuple(map(float, -half)), tuple(map(float, half)), 1.25 * radius, shape,
+                                Paint.JOINT))
     return tuple(segments)
 
 
@@ -76,6 +142,7 @@ class ArmModel:
     task_space: TaskSpace
     hand_max: float = 0.08
     geometry: tuple[Segment, ...] = ()
+    hand_shape: HandShape = HandShape()
     closed_form: ClosedForm | None = None  # the arm's analytic IK, if it has one
     joint_names: tuple[str, ...] = field(default=())
 
