@@ -33,15 +33,26 @@ class HandMove:
         return self.start + (self.end - self.start) * (3 * s ** 2 - 2 * s ** 3)
 
 
+@dataclass(frozen=True)
+class Grip:
+    """At program time ``t`` [s] the arm took hold of the frame ``part`` (``pose``: its 4x4 pose
+    on the tool) or, with ``pose`` None, let go of it (the viewer draws parts from these)."""
+
+    t: float
+    part: str
+    pose: np.ndarray | None
+
+
 @dataclass
 class ArmTimeline:
-    """What one arm did: its motions and hand moves, in time order."""
+    """What one arm did: its motions, hand moves and grips, in time order."""
 
     name: str
     start_q: np.ndarray
     start_hand: float = 0.0
     motions: list[Motion] = field(default_factory=list)
     hand_moves: list[HandMove] = field(default_factory=list)
+    grips: list[Grip] = field(default_factory=list)
 
     @property
     def busy_until(self) -> float:

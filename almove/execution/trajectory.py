@@ -91,7 +91,8 @@ class Recording(Mapping):
     def __init__(self, t: np.ndarray, arms: dict[str, tuple[ArmTimeline, ToolPoses]]):
         # The timelines as they are now: a session that goes on running does not change them.
         self.t = t
-        self._arms = {name: (replace(tl, motions=list(tl.motions), hand_moves=list(tl.hand_moves)), tool)
+        self._arms = {name: (replace(tl, motions=list(tl.motions), hand_moves=list(tl.hand_moves),
+                                     grips=list(tl.grips)), tool)
                       for name, (tl, tool) in arms.items()}
         self._cache: dict[str, Trajectory] = {}
 
@@ -106,6 +107,10 @@ class Recording(Mapping):
 
     def __len__(self) -> int:
         return len(self._arms)
+
+    def timeline(self, name: str) -> ArmTimeline:
+        """What arm ``name`` did in the run: its motions, hand moves and grips."""
+        return self._arms[name][0]
 
     def dof(self, name: str) -> int:
         return len(self._arms[name][0].start_q)

@@ -18,7 +18,7 @@ from ..errors import (AbortError, AffixmentError, ArithmeticFault, DeadlockError
                       JointLimitError, LimitError, PlanningError, Quantity, RuntimeDimensionError, Span,
                       StepLimitError, UninitializedError)
 from ..execution.executor import ArmState, SampleBudget, execute
-from ..execution.timeline import ArmTimeline, HandMove
+from ..execution.timeline import ArmTimeline, Grip, HandMove
 from ..execution.trajectory import Recording
 from ..lang import ast
 from ..planning.cartesian import plan_cartesian_motion
@@ -295,6 +295,8 @@ class Interpreter:
                     self.affixments.unfix(self._cell(env, part), holder)
                 except AffixmentFault as e:
                     raise AffixmentError(str(e), s.span) from None
+                if isinstance(base_value, Arm):
+                    self._timeline(base_value).grips.append(Grip(thread.clock, part.name, None))
             case ast.If(condition, then, otherwise):
                 if self._eval(condition, env):
                     yield from self._stmts((then,), env, thread)
@@ -341,11 +343,16 @@ class Interpreter:
         held = self.affixments.holder(cell)
         if held is not None and isinstance(held[0], ToolNode):
             self.affixments.unfix(cell, held[0])
+            self._timeline(held[0].arm).grips.append(Grip(self._clock, cell.name, None))
         arm.node.value = arm.tool_frame()
         try:
             self.affixments.affix(cell, arm.node, at, rigid=False)
         except AffixmentFault as e:
             raise AffixmentError(str(e), span) from None
+        rel = self.affixments.holder(cell)[1]
+        pose = np.eye(4)
+        pose[:3, :3], pose[:3, 3] = rel.rot, rel.pos
+        self._timeline(arm).grips.append(Grip(self._clock, cell.name, pose))
 
     def _carry(self, arm: Arm) -> None:
         """Move the parts an arm carries to where its tool now is."""
