@@ -1,9 +1,11 @@
 """`almove run --html`: one self-contained page, opened in a real headless browser (Debian's
 chromium, WebGL through SwiftShader), shows the robot: its screenshot differs from that of an
-empty scene where the arm stands."""
+empty scene where the arm stands; the camera is above the floor and the arm fills at least 35%
+of the picture's height, for every built-in arm and for an arm placed away from the origin."""
 
 from __future__ import annotations
 
+import re
 import shutil
 import signal
 import subprocess
@@ -45,14 +47,19 @@ def test_stdout_is_only_what_the_program_prints(tmp_path):
     assert result.stdout == "nothing moves\n"
 
 
+def chromium(page: Path, *args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--enable-unsafe-swiftshader",
+                           "--use-angle=swiftshader", "--no-first-run", "--disable-background-networking",
+                           "--disable-component-update", "--disable-sync",
+                           f"--user-data-dir={page.parent / 'profile'}", "--window-size=640,480",
+                           "--virtual-time-budget=4000", *args, page.as_uri()],
+                          capture_output=True, text=True, timeout=120, check=True)
+
+
 def screenshot(page: Path, out: Path) -> np.ndarray:
     from PIL import Image
 
-    subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--enable-unsafe-swiftshader",
-                    "--use-angle=swiftshader", "--no-first-run", "--disable-background-networking",
-                    "--disable-component-update", "--disable-sync", f"--user-data-dir={out.parent / 'profile'}",
-                    "--window-size=640,480", "--virtual-time-budget=4000", f"--screenshot={out}",
-                    page.as_uri()], capture_output=True, timeout=120, check=True)
+    chromium(page, f"--screenshot={out}")
     return np.asarray(Image.open(out).convert("RGB"), dtype=float)
 
 
@@ -66,6 +73,60 @@ def test_a_real_browser_draws_the_robot(tmp_path):
     assert differs.mean() > 0.005, differs.mean()
     orange = (robot[..., 0] > 150) & (robot[..., 1] > 60) & (robot[..., 1] < 160) & (robot[..., 2] < 90)
     assert orange.sum() > 100, orange.sum()
+
+
+# Once the scene is loaded: the camera's position in the station (meshcat's scene under
+# /meshcat/almove, whose frame is the station's) written into the page, and the controls hidden
+# so that the screenshot is the 3D view alone.
+PROBE = """<script>
+function probe() {
+  const station = viewer.scene_tree.find(["meshcat", "almove"]).object;
+  const camera = viewer.camera.position;
+  if (station.children.length == 0 || (camera.x == 3 && camera.y == 1 && camera.z == 0)) {
+    setTimeout(probe, 100);  // meshcat's commands still being read
+    return;
+  }
+  const eye = station.worldToLocal(viewer.camera.getWorldPosition(camera.clone()));
+  const out = document.createElement("pre");
+  out.id = "probe";
+  out.style.display = "none";
+  out.textContent = "camera " + eye.toArray().join(" ");
+  document.body.appendChild(out);
+  viewer.gui.domElement.style.display = "none";
+}
+setTimeout(probe, 100);
+</script>
+"""
+MOVE = "move barm to barm * trans(nilrot, vector(0, 0, 5)*cm) with duration = 0.5*seconds;\n"
+#: name: (program, the floor's height [m])
+FRAMED = {model: (f"arm barm = {model};\n" + MOVE, 0.0) for model in ("puma560", "ur5", "panda", "stanford_arm")}
+FRAMED["placed"] = ("arm barm = puma560 at frame(nilrot, vector(2, 1.5, 0.8)*m);\n" + MOVE, 0.8)
+
+
+def robot_rows(image: np.ndarray) -> float:
+    """The share of the picture's rows that show the first arm: its own colour (orange) or the
+    greys of its joints, pedestal and hand (the sky, the floor's grid and the markers are blue,
+    steel blue, red, green or white)."""
+    r, g, b = image[..., 0], image[..., 1], image[..., 2]
+    orange = (r > 100) & (r - b > 60) & (g > 0.25 * r) & (g < 0.8 * r)
+    grey = (np.ptp(image, axis=2) < 14) & (image.mean(axis=2) > 12) & (image.mean(axis=2) < 215)
+    rows = np.flatnonzero((orange | grey).sum(axis=1) >= 2)
+    return (rows[-1] - rows[0] + 1) / image.shape[0] if len(rows) else 0.0
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="needs Debian's chromium (.ci/run installs it)")
+@pytest.mark.parametrize("name", FRAMED)
+def test_the_camera_looks_down_on_the_arm_and_the_arm_fills_the_picture(tmp_path, name):
+    source, floor = FRAMED[name]
+    page = html_of(tmp_path, source, name)
+    text = page.read_text()
+    end = text.rindex("</body>")
+    page.write_text(text[:end] + PROBE + text[end:])
+    eye = re.search(r'<pre id="probe"[^>]*>camera ([^ <]+) ([^ <]+) ([^ <]+)<', chromium(page, "--dump-dom").stdout)
+    assert eye is not None, "the page did not load its scene"
+    assert float(eye.group(3)) > floor + 0.3, eye.groups()  # above the floor, looking down
+    share = robot_rows(screenshot(page, tmp_path / f"{name}.png"))
+    assert share >= 0.35, share
 
 
 def test_view_serves_the_viewer_on_loopback_and_prints_its_url(tmp_path):
