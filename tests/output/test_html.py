@@ -47,19 +47,21 @@ def test_stdout_is_only_what_the_program_prints(tmp_path):
     assert result.stdout == "nothing moves\n"
 
 
-def chromium(page: Path, *args: str) -> subprocess.CompletedProcess:
+def chromium(page: Path, *args: str, budget: int = 4000) -> subprocess.CompletedProcess:
+    """Chromium opens the page and runs it for ``budget`` ms of virtual time (each of them is
+    rendered in software: a second takes seconds)."""
     return subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--enable-unsafe-swiftshader",
                            "--use-angle=swiftshader", "--no-first-run", "--disable-background-networking",
                            "--disable-component-update", "--disable-sync",
                            f"--user-data-dir={page.parent / 'profile'}", "--window-size=640,480",
-                           "--virtual-time-budget=4000", *args, page.as_uri()],
+                           f"--virtual-time-budget={budget}", *args, page.as_uri()],
                           capture_output=True, text=True, timeout=120, check=True)
 
 
-def screenshot(page: Path, out: Path) -> np.ndarray:
+def screenshot(page: Path, out: Path, budget: int = 4000) -> np.ndarray:
     from PIL import Image
 
-    chromium(page, f"--screenshot={out}")
+    chromium(page, f"--screenshot={out}", budget=budget)
     return np.asarray(Image.open(out).convert("RGB"), dtype=float)
 
 
@@ -75,22 +77,25 @@ def test_a_real_browser_draws_the_robot(tmp_path):
     assert orange.sum() > 100, orange.sum()
 
 
-# Once the scene is loaded: the camera's position in the station (meshcat's scene under
-# /meshcat/almove, whose frame is the station's) written into the page, and the controls hidden
-# so that the screenshot is the 3D view alone.
+# Once the scene is loaded (its animation too, and the camera still for half a second): the
+# camera's position in the station (the frame of meshcat's /meshcat/almove, where the scene is)
+# written into the page, and the controls hidden so that the screenshot is the 3D view alone.
 PROBE = """<script>
+let last = "", steady = 0;
 function probe() {
   const station = viewer.scene_tree.find(["meshcat", "almove"]).object;
-  const camera = viewer.camera.position;
-  if (station.children.length == 0 || (camera.x == 3 && camera.y == 1 && camera.z == 0)) {
+  const eye = station.worldToLocal(viewer.camera.getWorldPosition(viewer.camera.position.clone()));
+  const reading = eye.toArray().join(" ");
+  steady = reading == last ? steady + 1 : 0;
+  last = reading;
+  if (station.children.length == 0 || viewer.animator.duration == 0 || steady < 5) {
     setTimeout(probe, 100);  // meshcat's commands still being read
     return;
   }
-  const eye = station.worldToLocal(viewer.camera.getWorldPosition(camera.clone()));
   const out = document.createElement("pre");
   out.id = "probe";
   out.style.display = "none";
-  out.textContent = "camera " + eye.toArray().join(" ");
+  out.textContent = "camera " + reading;
   document.body.appendChild(out);
   viewer.gui.domElement.style.display = "none";
 }
@@ -122,10 +127,11 @@ def test_the_camera_looks_down_on_the_arm_and_the_arm_fills_the_picture(tmp_path
     text = page.read_text()
     end = text.rindex("</body>")
     page.write_text(text[:end] + PROBE + text[end:])
-    eye = re.search(r'<pre id="probe"[^>]*>camera ([^ <]+) ([^ <]+) ([^ <]+)<', chromium(page, "--dump-dom").stdout)
+    dom = chromium(page, "--dump-dom", budget=2000).stdout
+    eye = re.search(r'<pre id="probe"[^>]*>camera ([^ <]+) ([^ <]+) ([^ <]+)<', dom)
     assert eye is not None, "the page did not load its scene"
     assert float(eye.group(3)) > floor + 0.3, eye.groups()  # above the floor, looking down
-    share = robot_rows(screenshot(page, tmp_path / f"{name}.png"))
+    share = robot_rows(screenshot(page, tmp_path / f"{name}.png", budget=2000))
     assert share >= 0.35, share
 
 
