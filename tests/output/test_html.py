@@ -1,9 +1,11 @@
 """`almove run --html`: one self-contained page, opened in a real headless browser (Debian's
 chromium, WebGL through SwiftShader), shows the robot: its screenshot differs from that of an
-empty scene where the arm stands."""
+empty scene where the arm stands; the camera is above the floor and the arm fills at least 35%
+of the picture's height, for every built-in arm and for an arm placed away from the origin."""
 
 from __future__ import annotations
 
+import re
 import shutil
 import signal
 import subprocess
@@ -45,14 +47,21 @@ def test_stdout_is_only_what_the_program_prints(tmp_path):
     assert result.stdout == "nothing moves\n"
 
 
-def screenshot(page: Path, out: Path) -> np.ndarray:
+def chromium(page: Path, *args: str, budget: int = 4000) -> subprocess.CompletedProcess:
+    """Chromium opens the page and runs it for ``budget`` ms of virtual time (each of them is
+    rendered in software: a second takes seconds)."""
+    return subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--enable-unsafe-swiftshader",
+                           "--use-angle=swiftshader", "--no-first-run", "--disable-background-networking",
+                           "--disable-component-update", "--disable-sync",
+                           f"--user-data-dir={page.parent / 'profile'}", "--window-size=640,480",
+                           f"--virtual-time-budget={budget}", *args, page.as_uri()],
+                          capture_output=True, text=True, timeout=120, check=True)
+
+
+def screenshot(page: Path, out: Path, budget: int = 4000) -> np.ndarray:
     from PIL import Image
 
-    subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--enable-unsafe-swiftshader",
-                    "--use-angle=swiftshader", "--no-first-run", "--disable-background-networking",
-                    "--disable-component-update", "--disable-sync", f"--user-data-dir={out.parent / 'profile'}",
-                    "--window-size=640,480", "--virtual-time-budget=4000", f"--screenshot={out}",
-                    page.as_uri()], capture_output=True, timeout=120, check=True)
+    chromium(page, f"--screenshot={out}", budget=budget)
     return np.asarray(Image.open(out).convert("RGB"), dtype=float)
 
 
@@ -66,6 +75,64 @@ def test_a_real_browser_draws_the_robot(tmp_path):
     assert differs.mean() > 0.005, differs.mean()
     orange = (robot[..., 0] > 150) & (robot[..., 1] > 60) & (robot[..., 1] < 160) & (robot[..., 2] < 90)
     assert orange.sum() > 100, orange.sum()
+
+
+# Once the scene is loaded (its animation too, and the camera still for half a second): the
+# camera's position in the station (the frame of meshcat's /meshcat/almove, where the scene is)
+# written into the page, and the controls hidden so that the screenshot is the 3D view alone.
+PROBE = """<script>
+let last = "", steady = 0;
+function probe() {
+  const station = viewer.scene_tree.find(["meshcat", "almove"]).object;
+  const eye = station.worldToLocal(viewer.camera.getWorldPosition(viewer.camera.position.clone()));
+  const reading = eye.toArray().join(" ");
+  steady = reading == last ? steady + 1 : 0;
+  last = reading;
+  if (station.children.length == 0 || viewer.animator.duration == 0 || steady < 5) {
+    setTimeout(probe, 100);  // meshcat's commands still being read
+    return;
+  }
+  const out = document.createElement("pre");
+  out.id = "probe";
+  out.style.display = "none";
+  out.textContent = "camera " + reading;
+  document.body.appendChild(out);
+  viewer.gui.domElement.style.display = "none";
+}
+setTimeout(probe, 100);
+</script>
+"""
+MOVE = "move barm to barm * trans(nilrot, vector(0, 0, 5)*cm) with duration = 0.5*seconds;\n"
+#: name: (program, the floor's height [m])
+FRAMED = {model: (f"arm barm = {model};\n" + MOVE, 0.0) for model in ("puma560", "ur5", "panda", "stanford_arm")}
+FRAMED["placed"] = ("arm barm = puma560 at frame(nilrot, vector(2, 1.5, 0.8)*m);\n" + MOVE, 0.8)
+
+
+def robot_rows(image: np.ndarray) -> float:
+    """The share of the picture's rows that show the first arm: its own colour (orange) or the
+    greys of its joints, pedestal and hand (the sky, the floor's grid and the markers are blue,
+    steel blue, red, green or white)."""
+    r, g, b = image[..., 0], image[..., 1], image[..., 2]
+    orange = (r > 100) & (r - b > 60) & (g > 0.25 * r) & (g < 0.8 * r)
+    grey = (np.ptp(image, axis=2) < 14) & (image.mean(axis=2) > 12) & (image.mean(axis=2) < 215)
+    rows = np.flatnonzero((orange | grey).sum(axis=1) >= 2)
+    return (rows[-1] - rows[0] + 1) / image.shape[0] if len(rows) else 0.0
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="needs Debian's chromium (.ci/run installs it)")
+@pytest.mark.parametrize("name", FRAMED)
+def test_the_camera_looks_down_on_the_arm_and_the_arm_fills_the_picture(tmp_path, name):
+    source, floor = FRAMED[name]
+    page = html_of(tmp_path, source, name)
+    text = page.read_text()
+    end = text.rindex("</body>")
+    page.write_text(text[:end] + PROBE + text[end:])
+    dom = chromium(page, "--dump-dom", budget=2000).stdout
+    eye = re.search(r'<pre id="probe"[^>]*>camera ([^ <]+) ([^ <]+) ([^ <]+)<', dom)
+    assert eye is not None, "the page did not load its scene"
+    assert float(eye.group(3)) > floor + 0.3, eye.groups()  # above the floor, looking down
+    share = robot_rows(screenshot(page, tmp_path / f"{name}.png", budget=2000))
+    assert share >= 0.35, share
 
 
 def test_view_serves_the_viewer_on_loopback_and_prints_its_url(tmp_path):
