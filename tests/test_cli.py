@@ -167,19 +167,31 @@ def test_repl_commands_where_plan_save_load_reset(tmp_path):
 
 def test_ctrl_c_during_a_long_run_ends_it_at_once_with_130(tmp_path):
     """Ctrl-C while a program still runs (here an endless loop far from its step limit) stops
-    the process with 130 and no traceback, instead of waiting for the program to end."""
+    the process with 130 and no traceback, instead of waiting for the program to end. The
+    signal is sent once the program has printed its first line (unbuffered), so the run is
+    under way however slowly the process started."""
+    import os
     import signal
-    import time
+    import threading
 
     program = tmp_path / "endless.al"
-    program.write_text("scalar i;\ni <- 0;\nwhile true do i <- i + 1;\n")
+    program.write_text('print("looping");\nscalar i;\ni <- 0;\nwhile true do i <- i + 1;\n')
     process = subprocess.Popen([sys.executable, "-m", "almove", "run", str(program), "--max-steps", "1000000000"],
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    time.sleep(2.0)  # well into the loop
-    assert process.poll() is None
-    process.send_signal(signal.SIGINT)
-    _, err = process.communicate(timeout=20)
-    assert process.returncode == 130
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               env={**os.environ, "PYTHONUNBUFFERED": "1"})
+    watchdog = threading.Timer(120.0, process.kill)  # a child that never prints ends the wait
+    watchdog.start()
+    try:
+        assert process.stdout.readline() == "looping\n"
+        assert process.poll() is None
+        process.send_signal(signal.SIGINT)
+        _, err = process.communicate(timeout=60)
+    finally:
+        watchdog.cancel()
+        if process.poll() is None:
+            process.kill()
+            process.communicate()
+    assert process.returncode == 130, err
     assert "Traceback" not in err
 
 
