@@ -8,7 +8,6 @@ import io
 import re
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -274,14 +273,37 @@ LONG = {  # the longest duration is 1e9 s; the samples of a run at most 10,000,0
 }
 
 
+@pytest.fixture
+def samples_made(monkeypatch) -> list[int]:
+    """The number of sample times of every call of ``sample_times`` (wherever almove imported
+    it), made while the test runs."""
+    import almove.interp.interpreter  # noqa: F401  (the modules that sample, loaded)
+    import almove.planning.cartesian.planner  # noqa: F401
+    from almove.planning import plan
+
+    made: list[int] = []
+    original = plan.sample_times
+
+    def counted(*args, **kwargs):
+        times = original(*args, **kwargs)
+        made.append(len(times))
+        return times
+
+    for module in [m for name, m in sys.modules.items() if name.startswith("almove")]:
+        if getattr(module, "sample_times", None) is original:
+            monkeypatch.setattr(module, "sample_times", counted)
+    return made
+
+
 @pytest.mark.parametrize("name", sorted(LONG))
-def test_a_motion_too_long_to_sample_is_an_error(here, name):
+def test_a_motion_too_long_to_sample_is_an_error(here, samples_made, name):
+    from almove.interp.interpreter import MAX_SAMPLES
+
     source, fragment = LONG[name]
-    started = time.monotonic()
     code, _, err = cli(here, source, "--quiet")
     assert code == 70
     assert_diagnostic(err, fragment)
-    assert time.monotonic() - started < 10  # refused before anything is sampled
+    assert sum(samples_made) <= MAX_SAMPLES  # refused before it is sampled
 
 
 def test_a_rate_too_high_to_sample_is_an_error(here):
