@@ -7,17 +7,24 @@
   ``false``, so that CI draws the same examples every run (docs/commands.md, "The test suite").
 - Subprocesses (``sys.executable -m almove ...``) import the same almove as the tests do: the
   checkout's, first on ``PYTHONPATH``, not whatever copy is installed.
+- One run per program under programs/ (``program_run``), shared by the golden test and the
+  limits test; under pytest-xdist (``--dist loadgroup``) the tests of one program share an
+  ``xdist_group``, so they share a worker and each program runs once per suite.
 """
 
 from __future__ import annotations
 
 import os
+from dataclasses import dataclass
 from pathlib import Path
+from unittest import mock
 
 import pytest
 from hypothesis import settings
 
 import almove
+from almove.golden import Outcome, run_for_golden
+from almove.interp.session import Session
 
 # -- hypothesis ----------------------------------------------------------------------------
 
@@ -54,3 +61,64 @@ def run():
         return almove.Session(**kwargs).run(source, filename="test.al").output
 
     return _run
+
+
+# -- one run per program -------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class ProgramRun:
+    """``almove run NAME.al`` from the program's own directory, run once: its ``outcome`` (exit
+    status, stdout, stderr, as golden files record them) and, from the ``Session.run`` inside
+    it, the ``session`` and either its ``result`` or the ``error`` it raised."""
+
+    outcome: Outcome
+    session: Session | None
+    result: almove.Result | None
+    error: BaseException | None
+
+
+def _run_program(program: Path) -> ProgramRun:
+    calls: list[tuple[Session, almove.Result | None, BaseException | None]] = []
+    original = Session.run
+
+    def recorded(self, *args, **kwargs):
+        try:
+            result = original(self, *args, **kwargs)
+        except BaseException as e:
+            calls.append((self, None, e))
+            raise
+        calls.append((self, result, None))
+        return result
+
+    with mock.patch.object(Session, "run", recorded):
+        outcome = run_for_golden(program)
+    if len(calls) > 1:
+        raise AssertionError(f"almove run {program.name} ran {len(calls)} sessions, not one")
+    session, result, error = calls[0] if calls else (None, None, None)
+    return ProgramRun(outcome, session, result, error)
+
+
+@pytest.fixture(scope="session")
+def program_run():
+    """``program_run(path) -> ProgramRun``, each program run once per test process."""
+    runs: dict[Path, ProgramRun] = {}
+
+    def get(program: Path) -> ProgramRun:
+        program = program.resolve()
+        if program not in runs:
+            runs[program] = _run_program(program)
+        return runs[program]
+
+    return get
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "xdist_group(name): run the tests of one group on one xdist worker")
+
+
+def pytest_collection_modifyitems(items):
+    """A test of one program through ``program_run`` joins that program's xdist group."""
+    for item in items:
+        program = getattr(item, "callspec", None) and item.callspec.params.get("program")
+        if isinstance(program, Path) and "program_run" in item.fixturenames:
+            item.add_marker(pytest.mark.xdist_group(f"program:{program.resolve()}"))

@@ -1,20 +1,19 @@
 """Every programs/**/*.al, run as its golden runs it (from its own directory, default options),
 has every sample of every arm's trajectory within the arm's limits (almove/execution/validate.py).
 
-A program that ends in an error gives no Result (``Session.run`` raises), so there is no
-trajectory to check: its case is skipped, naming the error.
+A program that ends in an error gives no Result (``Session.run`` raises, or the command stops
+before it runs, as for a file that is not UTF-8), so there is no trajectory to check: its case is skipped, naming the error. Each program runs once per suite
+(the ``program_run`` fixture of conftest.py), for this test and tests/test_programs.py alike.
 """
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import pytest
 
 import almove
 from almove.execution.validate import validate
-from almove.lang.parser import decode_source
 
 PROGRAMS = Path(__file__).resolve().parent.parent / "programs"
 CASES = sorted(PROGRAMS.rglob("*.al"))
@@ -27,17 +26,6 @@ def test_there_are_programs_to_validate():
     assert len(CASES) >= 10
 
 
-def run_in_own_directory(program: Path) -> tuple[almove.Session, almove.Result]:
-    """``almove run NAME.al`` from the program's directory, as almove/golden.py runs it."""
-    session = almove.Session()
-    cwd = os.getcwd()
-    os.chdir(program.parent)
-    try:
-        return session, session.run(decode_source(program.read_bytes()), filename=program.name)
-    finally:
-        os.chdir(cwd)
-
-
 def case(program: Path):
     name = str(program.relative_to(PROGRAMS))
     known = KNOWN_VIOLATIONS.get(name)
@@ -46,11 +34,13 @@ def case(program: Path):
 
 
 @pytest.mark.parametrize("program", [case(p) for p in CASES])
-def test_every_sample_is_within_the_limits(program):
-    try:
-        session, result = run_in_own_directory(program)
-    except almove.AlmoveError as e:
-        pytest.skip(f"ends in {type(e).__name__}: no Result to validate")
-    violations = validate(result.trajectories, session.models)
+def test_every_sample_is_within_the_limits(program, program_run):
+    run = program_run(program)
+    if run.error is not None and not isinstance(run.error, almove.AlmoveError):
+        raise run.error
+    if run.result is None:
+        ends = type(run.error).__name__ if run.error else f"exit {run.outcome.exit} before it ran"
+        pytest.skip(f"ends in {ends}: no Result to validate")
+    violations = validate(run.result.trajectories, run.session.models)
     shown = "\n".join(map(str, violations[:10]))
     assert not violations, f"{len(violations)} samples beyond the limits, the first:\n{shown}"
