@@ -169,7 +169,9 @@ def test_ctrl_c_during_a_long_run_ends_it_at_once_with_130(tmp_path):
     """Ctrl-C while a program still runs (here an endless loop far from its step limit) stops
     the process with 130 and no traceback, instead of waiting for the program to end. The
     signal is sent once the program has printed its first line (unbuffered), so the run is
-    under way however slowly the process started."""
+    under way however slowly the process started. The child starts with Ctrl-C at its default
+    action, as a shell starts a command, even where the tests run with SIGINT ignored (in a
+    background job of a shell without job control, which Python would pass on)."""
     import os
     import signal
     import threading
@@ -178,7 +180,8 @@ def test_ctrl_c_during_a_long_run_ends_it_at_once_with_130(tmp_path):
     program.write_text('print("looping");\nscalar i;\ni <- 0;\nwhile true do i <- i + 1;\n')
     process = subprocess.Popen([sys.executable, "-m", "almove", "run", str(program), "--max-steps", "1000000000"],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                               env={**os.environ, "PYTHONUNBUFFERED": "1"})
+                               env={**os.environ, "PYTHONUNBUFFERED": "1"},
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     watchdog = threading.Timer(120.0, process.kill)  # a child that never prints ends the wait
     watchdog.start()
     try:
