@@ -39,6 +39,10 @@ HINT = re.compile(r"with duration >= ([0-9]+(?:\.[0-9]+)?)\*seconds")
 FAST = settings(max_examples=40, deadline=None, derandomize=True, database=None,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 FEWER = settings(FAST, max_examples=25)
+#: A property's poly434 and poly353 cases draw a quarter of its examples (at least 8): planning
+#: one of them takes some twenty times as long as the other profiles (its segment times are
+#: balanced for up to BALANCE_ROUNDS rounds, each solving the 4-3-4 or 3-5-3 conditions again).
+POLY_SHARE, POLY_MIN_EXAMPLES = 4, 8
 
 # (test id, profile, synchronized)
 ALL = [
@@ -173,12 +177,29 @@ def cases(*, only=None):
     return pytest.mark.parametrize("name,profile,sync", only or ALL, ids=[c[0] for c in (only or ALL)])
 
 
+def property_cases(budget: settings, *, only=None, **strategies):
+    """``@cases(only=...)`` of a property ``@given(**strategies)`` run with ``budget``, its
+    poly434 and poly353 cases with fewer examples (POLY_SHARE): the test's parameters (name,
+    profile, sync) come from the case, the rest from the strategies."""
+
+    def decorate(body):
+        usual = budget(given(**strategies)(body))
+        examples = max(POLY_MIN_EXAMPLES, budget.max_examples // POLY_SHARE)
+        fewer = settings(budget, max_examples=examples)(given(**strategies)(body))
+
+        def test(name, profile, sync):
+            (fewer if profile in POLY else usual)(name=name, profile=profile, sync=sync)
+
+        test.__name__, test.__qualname__, test.__doc__ = body.__name__, body.__qualname__, body.__doc__
+        return cases(only=only)(test)
+
+    return decorate
+
+
 # --- boundary conditions -------------------------------------------------------------------
 
 
-@cases()
-@FAST
-@given(data=st.data())
+@property_cases(FAST, data=st.data())
 def test_boundary_conditions(name, profile, sync, data):
     points, lim = data.draw(case_strategy(profile, sync))
     m = plan(points, lim, profile, sync=sync, duration=free_spec(profile, points, lim))
@@ -197,9 +218,7 @@ def test_boundary_conditions(name, profile, sync, data):
 # --- via points ----------------------------------------------------------------------------
 
 
-@cases(only=VIA_EXACT)
-@FAST
-@given(data=st.data())
+@property_cases(FAST, only=VIA_EXACT, data=st.data())
 def test_via_points_are_reached_exactly(name, profile, sync, data):
     points, lim = data.draw(case_strategy(profile, sync))
     m = plan(points, lim, profile, sync=sync)
@@ -211,9 +230,7 @@ def test_via_points_are_reached_exactly(name, profile, sync, data):
         assert close(m.segments[k].q0, points[k], scale)
 
 
-@cases(only=[c for c in ALL if c[1] in POLY])
-@FAST
-@given(data=st.data())
+@property_cases(FAST, only=[c for c in ALL if c[1] in POLY], data=st.data())
 def test_434_353_pass_through_lift_off_and_set_down(name, profile, sync, data):
     points, lim = data.draw(case_strategy(profile, sync))
     m = plan(points, lim, profile)
@@ -286,9 +303,7 @@ def _piece_limits(pieces, duration):
     return out
 
 
-@cases()
-@FAST
-@given(data=st.data())
+@property_cases(FAST, data=st.data())
 def test_continuity(name, profile, sync, data):
     points, lim = data.draw(case_strategy(profile, sync))
     m = plan(points, lim, profile, sync=sync, duration=free_spec(profile, points, lim))
@@ -312,9 +327,7 @@ def test_continuity(name, profile, sync, data):
 # --- limits --------------------------------------------------------------------------------
 
 
-@cases()
-@FAST
-@given(data=st.data(), with_ge=st.booleans(), ge=st.floats(0.5, 2.0))
+@property_cases(FAST, data=st.data(), with_ge=st.booleans(), ge=st.floats(0.5, 2.0))
 def test_every_sample_is_within_the_limits_when_the_duration_is_free(name, profile, sync, data, with_ge, ge):
     points, lim = data.draw(case_strategy(profile, sync))
     spec = free_spec(profile, points, lim)
@@ -343,9 +356,7 @@ def test_trapezoid_free_motion_reaches_its_limits():
 # --- durations -----------------------------------------------------------------------------
 
 
-@cases()
-@FAST
-@given(data=st.data(), factor=st.floats(1.05, 3.0))
+@property_cases(FAST, data=st.data(), factor=st.floats(1.05, 3.0))
 def test_with_duration_equals_gives_exactly_T_split_by_minimum_times(name, profile, sync, data, factor):
     points, lim = data.draw(case_strategy(profile, sync))
     free = plan(points, lim, profile, sync=sync, duration=free_spec(profile, points, lim))
@@ -366,9 +377,7 @@ def test_with_duration_equals_gives_exactly_T_split_by_minimum_times(name, profi
         np.testing.assert_allclose(durations / T, fastest / fastest.sum(), rtol=1e-9, atol=1e-12)
 
 
-@cases()
-@FAST
-@given(data=st.data())
+@property_cases(FAST, data=st.data())
 def test_default_duration_is_the_minimum_times_stretched_alike(name, profile, sync, data):
     points, lim = data.draw(case_strategy(profile, sync))
     if profile in LSPBS:  # no clause can crash (test_lspb_default_speed_*): a generous >= instead
@@ -398,9 +407,8 @@ def test_default_duration_is_the_minimum_times_stretched_alike(name, profile, sy
 
 
 # 4-3-4 and 3-5-3 motions take no via points, so `where duration` never pins their segments.
-@cases(only=[c for c in ALL if c[1] not in (Profile.POLY434, Profile.POLY353)])
-@FEWER
-@given(data=st.data(), c_pin=st.floats(1.2, 3.0), c_rest=st.floats(1.2, 3.0), clause=st.sampled_from(["none", ">="]))
+@property_cases(FEWER, only=[c for c in ALL if c[1] not in (Profile.POLY434, Profile.POLY353)], data=st.data(),
+                c_pin=st.floats(1.2, 3.0), c_rest=st.floats(1.2, 3.0), clause=st.sampled_from(["none", ">="]))
 def test_pinned_where_duration_is_kept(name, profile, sync, data, c_pin, c_rest, clause):
     points, lim = data.draw(case_strategy(profile, sync).filter(lambda c: len(c[0]) >= 3))
     free = plan(points, lim, profile, sync=sync, duration=free_spec(profile, points, lim))
@@ -469,9 +477,8 @@ def _check_limit_error(e: LimitError, lim: Limits, T: float, n: int):
     return float(match.group(1))
 
 
-@cases(only=SHORT_OK)
-@FAST
-@given(data=st.data(), fraction=st.floats(0.2, 0.9), relation=st.sampled_from([Relation.EQ, Relation.LE]))
+@property_cases(FAST, only=SHORT_OK, data=st.data(), fraction=st.floats(0.2, 0.9),
+                relation=st.sampled_from([Relation.EQ, Relation.LE]))
 def test_too_short_fixed_duration_is_a_limit_error_whose_suggestion_fits(name, profile, sync, data, fraction,
                                                                         relation):
     points, lim = data.draw(case_strategy(profile, sync))
@@ -536,9 +543,7 @@ def test_too_short_trapezoid_suggestion_fits():
 # --- speed_factor --------------------------------------------------------------------------
 
 
-@cases()
-@FEWER
-@given(data=st.data(), k=st.floats(0.1, 4.0))
+@property_cases(FEWER, data=st.data(), k=st.floats(0.1, 4.0))
 def test_speed_factor_divides_the_default_duration(name, profile, sync, data, k):
     points, lim = data.draw(case_strategy(profile, sync))
     if profile in LSPBS:
@@ -566,9 +571,7 @@ def test_limits_scaled():
 # --- Segment.at ----------------------------------------------------------------------------
 
 
-@cases()
-@FEWER
-@given(data=st.data())
+@property_cases(FEWER, data=st.data())
 def test_segment_at_is_vectorised(name, profile, sync, data):
     points, lim = data.draw(case_strategy(profile, sync))
     m = plan(points, lim, profile, sync=sync, duration=free_spec(profile, points, lim))
