@@ -166,13 +166,6 @@ def test_deep_nesting_with_a_static_error_inside_is_located(here):
     assert_diagnostic(err, "unknown name 'nosuch'")
 
 
-def test_runaway_recursion_is_located(here):
-    code, _, err = cli(here, "procedure p(scalar n); if n > 0 then p(n - 1);\np(100000);")
-    assert code == 70
-    assert_diagnostic(err, "nest more than")
-    assert err.startswith("prog.al:1:38: ")  # the call that recursed once too often
-
-
 # -- files, the empty program, options -------------------------------------------------------
 
 @pytest.mark.parametrize("command", ["run", "check", "plan"])
@@ -229,13 +222,23 @@ def test_deadlock_after_output(here):
 @pytest.mark.parametrize("name, code, fragment", [
     ("division_by_zero", 70, "division by zero"), ("deadlock", 70, "nothing can signal"),
     ("step_limit", 70, "more than 1,000,000 statements"), ("not_utf8", 65, "not valid UTF-8"),
-    ("joint_count", 65, "needs 6 joint values"), ("unreachable_frame", 70, "cannot reach")])
+    ("joint_count", 65, "needs 6 joint values"), ("unreachable_frame", 70, "cannot reach"),
+    ("runaway_recursion", 70, "nest more than")])
 def test_hostile_cases_covered_by_golden_programs(name, code, fragment):
     golden = (ERRORS / f"{name}.golden").read_text(encoding="utf-8")
     assert golden.startswith(f"== exit {code}\n")
     stderr = golden.split("== stderr", 1)[1].split("\n", 1)[1]
     assert re.match(rf"^{name}\.al:\d+:\d+: error: ", stderr) and fragment in stderr
     assert "Traceback" not in golden
+
+
+def test_runaway_recursion_is_located_at_the_call_that_recursed_once_too_often():
+    """From its golden program (tests/test_programs.py runs it): the diagnostic points at the
+    recursive call inside the procedure, not at the first call."""
+    source = (ERRORS / "runaway_recursion.al").read_text(encoding="utf-8").splitlines()
+    stderr = (ERRORS / "runaway_recursion.golden").read_text(encoding="utf-8").split("== stderr", 1)[1]
+    line, col = map(int, re.search(r"^runaway_recursion\.al:(\d+):(\d+): error: ", stderr, re.M).groups())
+    assert source[line - 1][col - 1:].startswith("countdown(n - 1)")
 
 
 # -- values at the ends of the float range ---------------------------------------------------
