@@ -39,10 +39,12 @@ HINT = re.compile(r"with duration >= ([0-9]+(?:\.[0-9]+)?)\*seconds")
 FAST = settings(max_examples=40, deadline=None, derandomize=True, database=None,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 FEWER = settings(FAST, max_examples=25)
-#: A property's poly434 and poly353 cases draw a quarter of its examples (at least 8): planning
-#: one of them takes some twenty times as long as the other profiles (its segment times are
-#: balanced for up to BALANCE_ROUNDS rounds, each solving the 4-3-4 or 3-5-3 conditions again).
-POLY_SHARE, POLY_MIN_EXAMPLES = 4, 8
+#: The poly434 and poly353 cases of a property are a test of their own (``test_*_poly``, the
+#: same body) with a quarter of the examples: planning one of them takes some twenty times as
+#: long as the other profiles (its segment times are balanced for up to BALANCE_ROUNDS rounds,
+#: each solving the 4-3-4 or 3-5-3 conditions anew).
+POLY_FAST = settings(FAST, max_examples=10)
+POLY_FEWER = settings(FAST, max_examples=8)
 
 # (test id, profile, synchronized)
 ALL = [
@@ -62,6 +64,7 @@ POLY = (Profile.POLY434, Profile.POLY353)
 ACCEL_CONTINUOUS = (Profile.SPLINE, Profile.QUINTIC, Profile.POLY434, Profile.POLY353)
 ZERO_END_ACCEL = (Profile.QUINTIC, Profile.POLY434, Profile.POLY353)
 VIA_EXACT = [c for c in ALL if c[1] in (Profile.SPLINE, Profile.CUBIC, Profile.QUINTIC, Profile.TRAPEZOID)]
+POLYS = [c for c in ALL if c[1] in POLY]
 
 
 # --- helpers -------------------------------------------------------------------------------
@@ -174,32 +177,18 @@ def case_strategy(profile: Profile, sync: bool = True):
 
 
 def cases(*, only=None):
-    return pytest.mark.parametrize("name,profile,sync", only or ALL, ids=[c[0] for c in (only or ALL)])
-
-
-def property_cases(budget: settings, *, only=None, **strategies):
-    """``@cases(only=...)`` of a property ``@given(**strategies)`` run with ``budget``, its
-    poly434 and poly353 cases with fewer examples (POLY_SHARE): the test's parameters (name,
-    profile, sync) come from the case, the rest from the strategies."""
-
-    def decorate(body):
-        usual = budget(given(**strategies)(body))
-        examples = max(POLY_MIN_EXAMPLES, budget.max_examples // POLY_SHARE)
-        fewer = settings(budget, max_examples=examples)(given(**strategies)(body))
-
-        def test(name, profile, sync):
-            (fewer if profile in POLY else usual)(name=name, profile=profile, sync=sync)
-
-        test.__name__, test.__qualname__, test.__doc__ = body.__name__, body.__qualname__, body.__doc__
-        return cases(only=only)(test)
-
-    return decorate
+    """Parametrize by (name, profile, sync): ``only`` these cases, or all but poly434 and
+    poly353, whose properties are tests of their own (POLY_FAST)."""
+    chosen = only or [c for c in ALL if c[1] not in POLY]
+    return pytest.mark.parametrize("name,profile,sync", chosen, ids=[c[0] for c in chosen])
 
 
 # --- boundary conditions -------------------------------------------------------------------
 
 
-@property_cases(FAST, data=st.data())
+@cases()
+@FAST
+@given(data=st.data())
 def test_boundary_conditions(name, profile, sync, data):
     points, lim = data.draw(case_strategy(profile, sync))
     m = plan(points, lim, profile, sync=sync, duration=free_spec(profile, points, lim))
@@ -215,10 +204,20 @@ def test_boundary_conditions(name, profile, sync, data):
     assert close(m.segments[0].q0, points[0], scale) and close(m.segments[-1].q1, points[-1], scale)
 
 
+@cases(only=POLYS)
+@POLY_FAST
+@given(data=st.data())
+def test_boundary_conditions_poly(name, profile, sync, data):
+    """The test above, for poly434 and poly353 (POLY_FAST)."""
+    test_boundary_conditions.hypothesis.inner_test(name, profile, sync, data)
+
+
 # --- via points ----------------------------------------------------------------------------
 
 
-@property_cases(FAST, only=VIA_EXACT, data=st.data())
+@cases(only=VIA_EXACT)
+@FAST
+@given(data=st.data())
 def test_via_points_are_reached_exactly(name, profile, sync, data):
     points, lim = data.draw(case_strategy(profile, sync))
     m = plan(points, lim, profile, sync=sync)
@@ -230,7 +229,9 @@ def test_via_points_are_reached_exactly(name, profile, sync, data):
         assert close(m.segments[k].q0, points[k], scale)
 
 
-@property_cases(FAST, only=[c for c in ALL if c[1] in POLY], data=st.data())
+@cases(only=POLYS)
+@POLY_FAST
+@given(data=st.data())
 def test_434_353_pass_through_lift_off_and_set_down(name, profile, sync, data):
     points, lim = data.draw(case_strategy(profile, sync))
     m = plan(points, lim, profile)
@@ -303,7 +304,9 @@ def _piece_limits(pieces, duration):
     return out
 
 
-@property_cases(FAST, data=st.data())
+@cases()
+@FAST
+@given(data=st.data())
 def test_continuity(name, profile, sync, data):
     points, lim = data.draw(case_strategy(profile, sync))
     m = plan(points, lim, profile, sync=sync, duration=free_spec(profile, points, lim))
@@ -324,10 +327,20 @@ def test_continuity(name, profile, sync, data):
                     assert abs(left[k] - right[k]) <= ATOL * scale, (k, left, right)
 
 
+@cases(only=POLYS)
+@POLY_FAST
+@given(data=st.data())
+def test_continuity_poly(name, profile, sync, data):
+    """The test above, for poly434 and poly353 (POLY_FAST)."""
+    test_continuity.hypothesis.inner_test(name, profile, sync, data)
+
+
 # --- limits --------------------------------------------------------------------------------
 
 
-@property_cases(FAST, data=st.data(), with_ge=st.booleans(), ge=st.floats(0.5, 2.0))
+@cases()
+@FAST
+@given(data=st.data(), with_ge=st.booleans(), ge=st.floats(0.5, 2.0))
 def test_every_sample_is_within_the_limits_when_the_duration_is_free(name, profile, sync, data, with_ge, ge):
     points, lim = data.draw(case_strategy(profile, sync))
     spec = free_spec(profile, points, lim)
@@ -343,6 +356,16 @@ def test_every_sample_is_within_the_limits_when_the_duration_is_free(name, profi
         assert m.duration >= spec.value * (1 - 1e-12)
 
 
+@cases(only=POLYS)
+@POLY_FAST
+@given(data=st.data(), with_ge=st.booleans(), ge=st.floats(0.5, 2.0))
+def test_every_sample_is_within_the_limits_when_the_duration_is_free_poly(name, profile, sync, data,
+                                                                          with_ge, ge):
+    """The test above, for poly434 and poly353 (POLY_FAST)."""
+    test_every_sample_is_within_the_limits_when_the_duration_is_free.hypothesis.inner_test(
+        name, profile, sync, data, with_ge, ge)
+
+
 def test_trapezoid_free_motion_reaches_its_limits():
     """Minimum time: the slowest joint cruises at vmax and blends at amax."""
     lim = limits(2, [1.0, 3.0], [2.0, 4.0])
@@ -356,7 +379,9 @@ def test_trapezoid_free_motion_reaches_its_limits():
 # --- durations -----------------------------------------------------------------------------
 
 
-@property_cases(FAST, data=st.data(), factor=st.floats(1.05, 3.0))
+@cases()
+@FAST
+@given(data=st.data(), factor=st.floats(1.05, 3.0))
 def test_with_duration_equals_gives_exactly_T_split_by_minimum_times(name, profile, sync, data, factor):
     points, lim = data.draw(case_strategy(profile, sync))
     free = plan(points, lim, profile, sync=sync, duration=free_spec(profile, points, lim))
@@ -377,7 +402,18 @@ def test_with_duration_equals_gives_exactly_T_split_by_minimum_times(name, profi
         np.testing.assert_allclose(durations / T, fastest / fastest.sum(), rtol=1e-9, atol=1e-12)
 
 
-@property_cases(FAST, data=st.data())
+@cases(only=POLYS)
+@POLY_FAST
+@given(data=st.data(), factor=st.floats(1.05, 3.0))
+def test_with_duration_equals_gives_exactly_T_split_by_minimum_times_poly(name, profile, sync, data, factor):
+    """The test above, for poly434 and poly353 (POLY_FAST)."""
+    test_with_duration_equals_gives_exactly_T_split_by_minimum_times.hypothesis.inner_test(
+        name, profile, sync, data, factor)
+
+
+@cases()
+@FAST
+@given(data=st.data())
 def test_default_duration_is_the_minimum_times_stretched_alike(name, profile, sync, data):
     points, lim = data.draw(case_strategy(profile, sync))
     if profile in LSPBS:  # no clause can crash (test_lspb_default_speed_*): a generous >= instead
@@ -406,9 +442,19 @@ def test_default_duration_is_the_minimum_times_stretched_alike(name, profile, sy
     assert m.notes == ()  # no duration clause: the motion simply takes its minimum time
 
 
+@cases(only=POLYS)
+@POLY_FAST
+@given(data=st.data())
+def test_default_duration_is_the_minimum_times_stretched_alike_poly(name, profile, sync, data):
+    """The test above, for poly434 and poly353 (POLY_FAST)."""
+    test_default_duration_is_the_minimum_times_stretched_alike.hypothesis.inner_test(
+        name, profile, sync, data)
+
+
 # 4-3-4 and 3-5-3 motions take no via points, so `where duration` never pins their segments.
-@property_cases(FEWER, only=[c for c in ALL if c[1] not in (Profile.POLY434, Profile.POLY353)], data=st.data(),
-                c_pin=st.floats(1.2, 3.0), c_rest=st.floats(1.2, 3.0), clause=st.sampled_from(["none", ">="]))
+@cases(only=[c for c in ALL if c[1] not in (Profile.POLY434, Profile.POLY353)])
+@FEWER
+@given(data=st.data(), c_pin=st.floats(1.2, 3.0), c_rest=st.floats(1.2, 3.0), clause=st.sampled_from(["none", ">="]))
 def test_pinned_where_duration_is_kept(name, profile, sync, data, c_pin, c_rest, clause):
     points, lim = data.draw(case_strategy(profile, sync).filter(lambda c: len(c[0]) >= 3))
     free = plan(points, lim, profile, sync=sync, duration=free_spec(profile, points, lim))
@@ -459,7 +505,7 @@ def test_pinned_durations_longer_than_the_whole_is_a_planning_error():
 
 # --- a fixed duration that is too short ----------------------------------------------------
 
-SHORT_OK = [c for c in ALL if c[1] not in LSPBS and c[1] is not Profile.TRAPEZOID]
+SHORT_OK = [c for c in ALL if c[1] not in LSPBS and c[1] is not Profile.TRAPEZOID and c[1] not in POLY]
 
 
 def _check_limit_error(e: LimitError, lim: Limits, T: float, n: int):
@@ -477,8 +523,9 @@ def _check_limit_error(e: LimitError, lim: Limits, T: float, n: int):
     return float(match.group(1))
 
 
-@property_cases(FAST, only=SHORT_OK, data=st.data(), fraction=st.floats(0.2, 0.9),
-                relation=st.sampled_from([Relation.EQ, Relation.LE]))
+@cases(only=SHORT_OK)
+@FAST
+@given(data=st.data(), fraction=st.floats(0.2, 0.9), relation=st.sampled_from([Relation.EQ, Relation.LE]))
 def test_too_short_fixed_duration_is_a_limit_error_whose_suggestion_fits(name, profile, sync, data, fraction,
                                                                         relation):
     points, lim = data.draw(case_strategy(profile, sync))
@@ -508,6 +555,16 @@ def test_too_short_fixed_duration_is_a_limit_error_whose_suggestion_fits(name, p
     assert m.duration == pytest.approx(suggested, rel=1e-12)
     # ... and is the free motion's duration rounded up to the millisecond, not more
     assert suggested <= math.ceil(free.duration * 1000) / 1000 + 1e-3 + 1e-9
+
+
+@cases(only=POLYS)
+@POLY_FAST
+@given(data=st.data(), fraction=st.floats(0.2, 0.9), relation=st.sampled_from([Relation.EQ, Relation.LE]))
+def test_too_short_fixed_duration_is_a_limit_error_whose_suggestion_fits_poly(name, profile, sync, data,
+                                                                              fraction, relation):
+    """The test above, for poly434 and poly353 (POLY_FAST)."""
+    test_too_short_fixed_duration_is_a_limit_error_whose_suggestion_fits.hypothesis.inner_test(
+        name, profile, sync, data, fraction, relation)
 
 
 def test_too_short_worked_examples():
@@ -543,7 +600,9 @@ def test_too_short_trapezoid_suggestion_fits():
 # --- speed_factor --------------------------------------------------------------------------
 
 
-@property_cases(FEWER, data=st.data(), k=st.floats(0.1, 4.0))
+@cases()
+@FEWER
+@given(data=st.data(), k=st.floats(0.1, 4.0))
 def test_speed_factor_divides_the_default_duration(name, profile, sync, data, k):
     points, lim = data.draw(case_strategy(profile, sync))
     if profile in LSPBS:
@@ -563,6 +622,14 @@ def test_speed_factor_divides_the_default_duration(name, profile, sync, data, k)
         assert b.duration == pytest.approx(a.duration / k, rel=1e-9)
 
 
+@cases(only=POLYS)
+@POLY_FEWER
+@given(data=st.data(), k=st.floats(0.1, 4.0))
+def test_speed_factor_divides_the_default_duration_poly(name, profile, sync, data, k):
+    """The test above, for poly434 and poly353 (POLY_FEWER)."""
+    test_speed_factor_divides_the_default_duration.hypothesis.inner_test(name, profile, sync, data, k)
+
+
 def test_limits_scaled():
     lim = limits(2, [1.0, 2.0], [3.0, 4.0]).scaled(0.5)
     assert lim.vmax.tolist() == [0.5, 1.0] and lim.amax.tolist() == [0.75, 1.0]
@@ -571,7 +638,9 @@ def test_limits_scaled():
 # --- Segment.at ----------------------------------------------------------------------------
 
 
-@property_cases(FEWER, data=st.data())
+@cases()
+@FEWER
+@given(data=st.data())
 def test_segment_at_is_vectorised(name, profile, sync, data):
     points, lim = data.draw(case_strategy(profile, sync))
     m = plan(points, lim, profile, sync=sync, duration=free_spec(profile, points, lim))
@@ -597,6 +666,14 @@ def test_segment_at_is_vectorised(name, profile, sync, data):
     for seg in m.segments:
         inside = (t >= seg.t0) & (t <= seg.t1)
         np.testing.assert_allclose(q[inside], seg.at(t[inside])[0], atol=1e-9)
+
+
+@cases(only=POLYS)
+@POLY_FEWER
+@given(data=st.data())
+def test_segment_at_is_vectorised_poly(name, profile, sync, data):
+    """The test above, for poly434 and poly353 (POLY_FEWER)."""
+    test_segment_at_is_vectorised.hypothesis.inner_test(name, profile, sync, data)
 
 
 # --- known defects (xfail strict: each test states the expected behaviour) ----------------
