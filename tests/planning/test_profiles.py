@@ -818,6 +818,19 @@ def test_with_duration_equals_is_exact_to_the_bit():
     assert sum(s.duration for s in m.segments) == pytest.approx(3.45, rel=1e-15)
 
 
+
+@pytest.mark.xfail(strict=True, reason="the segment times of a cubic through via points are balanced by "
+                   "an iteration that does not converge here (all 40 rounds run, the best is kept): its "
+                   "rounding grows round by round, so k = 3 changes the duration by 6e-7 of itself")
+def test_speed_factor_3_divides_the_default_duration_of_a_cubic_through_via_points():
+    """Found by test_speed_factor_divides_the_default_duration with other examples (whatever
+    the rounding, a speed factor k should divide the default duration by k)."""
+    points = np.array([[0.0], [1.0], [1.25], [2.25], [1.25]])
+    lim = limits(1, 2.0, 1.0)
+    base = plan(points, lim, Profile.CUBIC)
+    scaled = plan(points, lim.scaled(3.0), Profile.CUBIC)
+    assert scaled.duration == pytest.approx(base.duration / 3.0, rel=1e-9)  # got 2.3165054 for 2.3165041
+
 # --- the linear solves written out (their round-off must not depend on the CPU) -------------
 
 
