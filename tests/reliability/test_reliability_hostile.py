@@ -276,14 +276,22 @@ LONG = {  # the longest duration is 1e9 s; the samples of a run at most 10,000,0
 }
 
 
+RUN_SAMPLES = 10_000_000  # the most samples a run records (docs/commands.md)
+
+
 @pytest.fixture
 def samples_made(monkeypatch) -> list[int]:
-    """The number of sample times of every call of ``sample_times`` (wherever almove imported
-    it), made while the test runs."""
-    import almove.interp.interpreter  # noqa: F401  (the modules that sample, loaded)
-    import almove.planning.cartesian.planner  # noqa: F401
+    """The number of sample times of every call of ``sample_times`` made while the test runs,
+    wherever the interpreter, planning and execution import it from."""
+    import importlib
+    import pkgutil
+
+    import almove
     from almove.planning import plan
 
+    for info in pkgutil.walk_packages(almove.__path__, "almove."):
+        if info.name.split(".")[1] in ("interp", "planning", "execution"):
+            importlib.import_module(info.name)
     made: list[int] = []
     original = plan.sample_times
 
@@ -292,7 +300,7 @@ def samples_made(monkeypatch) -> list[int]:
         made.append(len(times))
         return times
 
-    for module in [m for name, m in sys.modules.items() if name.startswith("almove")]:
+    for module in [m for name, m in sys.modules.items() if name.startswith("almove.")]:
         if getattr(module, "sample_times", None) is original:
             monkeypatch.setattr(module, "sample_times", counted)
     return made
@@ -300,13 +308,11 @@ def samples_made(monkeypatch) -> list[int]:
 
 @pytest.mark.parametrize("name", sorted(LONG))
 def test_a_motion_too_long_to_sample_is_an_error(here, samples_made, name):
-    from almove.interp.interpreter import MAX_SAMPLES
-
     source, fragment = LONG[name]
     code, _, err = cli(here, source, "--quiet")
     assert code == 70
     assert_diagnostic(err, fragment)
-    assert sum(samples_made) <= MAX_SAMPLES  # refused before it is sampled
+    assert sum(samples_made) <= RUN_SAMPLES  # refused before it is sampled
 
 
 def test_a_rate_too_high_to_sample_is_an_error(here):
