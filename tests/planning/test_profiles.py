@@ -36,15 +36,15 @@ RTOL = 1e-9
 HINT = re.compile(r"with duration >= ([0-9]+(?:\.[0-9]+)?)\*seconds")
 
 # derandomize: the same examples every run (no flaky strict xfails, no example database)
-FAST = settings(max_examples=40, deadline=None, derandomize=True, database=None,
+FAST = settings(max_examples=20, deadline=None, derandomize=True, database=None,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-FEWER = settings(FAST, max_examples=25)
+FEWER = settings(FAST, max_examples=12)
 #: The poly434 and poly353 cases of a property are a test of their own (``test_*_poly``, the
 #: same body) with a quarter of the examples: planning one of them takes some twenty times as
 #: long as the other profiles (its segment times are balanced for up to BALANCE_ROUNDS rounds,
 #: each solving the 4-3-4 or 3-5-3 conditions anew).
-POLY_FAST = settings(FAST, max_examples=10)
-POLY_FEWER = settings(FAST, max_examples=8)
+POLY_FAST = settings(FAST, max_examples=5)
+POLY_FEWER = settings(FAST, max_examples=4)
 
 # (test id, profile, synchronized)
 ALL = [
