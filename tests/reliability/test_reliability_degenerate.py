@@ -45,15 +45,17 @@ def test_the_programs_exist():
 
 
 @pytest.mark.parametrize("program", GOLDEN, ids=lambda p: p.stem)
-def test_program_samples_are_finite(program):
-    source = program.read_text(encoding="utf-8")
-    assert_finite(almove.Session().run(source, filename=str(program), rate=100.0))
+def test_program_samples_are_finite(program, program_run):
+    """From the program's one run (conftest's program_run: `almove run NAME.al` at 100 Hz)."""
+    run = program_run(program)
+    assert run.error is None, run.outcome.stderr
+    assert_finite(run.result)
 
 
 @pytest.mark.parametrize("program", GOLDEN, ids=lambda p: p.stem)
-def test_program_runs_from_the_command_line(program):
-    code, err = run_cli(program)
-    assert (code, err) == (0, "")
+def test_program_runs_from_the_command_line(program, program_run):
+    outcome = program_run(program).outcome
+    assert (outcome.exit, outcome.stderr) == (0, "")
 
 
 CASES = {
