@@ -189,6 +189,7 @@ def default_motion(request):
     return vias, session, result
 
 
+@pytest.mark.xdist_group("toppra")  # one worker imports TOPP-RA (seconds)
 def test_default_duration_is_within_1_2x_of_toppra_and_keeps_the_limits(default_motion):
     vias, session, result = default_motion
     theirs = toppra_duration(np.vstack([HOME, vias]))  # the time-optimal timing of a spline path

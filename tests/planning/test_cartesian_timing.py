@@ -15,8 +15,14 @@ from almove.errors import LimitError
 from almove.planning import timelaw
 from almove.planning.cartesian.geometry import Pose, build_path
 
-toppra = pytest.importorskip("toppra")
-toppra.setup_logging("WARNING")
+
+
+def topp_ra():
+    """TOPP-RA (the `peers` extra), imported by the tests that compare with it: its import takes
+    seconds, which no other test should pay; without it those tests are skipped."""
+    toppra = pytest.importorskip("toppra")
+    toppra.setup_logging("WARNING")
+    return toppra
 
 
 def random_poses(rng, count, spread=0.1):
@@ -62,8 +68,10 @@ def test_blends_cut_corners_exact_ones_pass_through_and_legs_stay_straight():
         assert np.abs(off).max() < 1e-12
 
 
+@pytest.mark.xdist_group("toppra")
 def test_fastest_law_is_topp_ras_on_the_same_grid():
     """TOPP-RA's reachability with its interpolation scheme on random splines: the same time."""
+    toppra = topp_ra()
     rng = np.random.default_rng(3)
     for _ in range(4):
         path = toppra.SplineInterpolator(np.linspace(0, 1, 6), rng.uniform(-1, 1, (6, 6)))
@@ -129,6 +137,7 @@ def test_the_verdict_and_the_duration_do_not_depend_on_the_rate():
 def _topp_ra_time(tr, limits_v, limits_a) -> float:
     """TOPP-RA's minimum time on the joint path almove's samples trace, parametrised by its
     length in joint space (a spline through the samples)."""
+    toppra = topp_ra()
     steps = np.linalg.norm(np.diff(tr.q, axis=0), axis=1)
     keep = np.concatenate([[True], steps > 1e-12])
     q = tr.q[keep]
@@ -140,6 +149,7 @@ def _topp_ra_time(tr, limits_v, limits_a) -> float:
     return toppra.algorithm.TOPPRA(constraints, path, gridpoints=grid).compute_trajectory().duration
 
 
+@pytest.mark.xdist_group("toppra")
 @pytest.mark.parametrize("robot", ["puma560", "ur5", "panda"])
 def test_free_time_near_topp_ra_and_time_optimal_within_three_percent(robot):
     rng = np.random.default_rng({"puma560": 1, "ur5": 2, "panda": 3}[robot])

@@ -18,7 +18,14 @@ import pytest
 
 import almove
 
-rtb = pytest.importorskip("roboticstoolbox")
+#: One worker of pytest-xdist imports Robotics Toolbox (seconds) for all of this module.
+pytestmark = pytest.mark.xdist_group("roboticstoolbox")
+
+
+def rtb():
+    """Robotics Toolbox (the `peers` extra), imported by the tests that compare with it: its
+    import takes seconds, which no other test should pay; without it they are skipped."""
+    return pytest.importorskip("roboticstoolbox")
 
 DEG = math.pi / 180
 #: puma560 start and goal [deg], inside the joint limits and slow enough for 2 s
@@ -45,7 +52,7 @@ def test_quintic_equals_jtraj(rate):
     expected_t = np.append(np.arange(int(math.floor(T * rate + 1e-9)) + 1) / rate, T)
     expected_t = expected_t[np.append(np.diff(expected_t) > 1e-9, True)]
     np.testing.assert_allclose(tr.t, expected_t, rtol=0, atol=1e-12)
-    ref = rtb.jtraj(Q0 * DEG, Q1 * DEG, tr.t)
+    ref = rtb().jtraj(Q0 * DEG, Q1 * DEG, tr.t)
     np.testing.assert_allclose(tr.q, ref.q, rtol=0, atol=1e-9)
     np.testing.assert_allclose(tr.qd, ref.qd, rtol=0, atol=1e-9)
     np.testing.assert_allclose(tr.qdd, ref.qdd, rtol=0, atol=1e-9)
@@ -55,11 +62,11 @@ def test_quintic_equals_jtraj(rate):
 
 def test_quintic_equals_jtraj_from_the_toolbox_puma_poses():
     """Corke's own puma560 poses: qz (all zero) to qr (arm up: q2 = 90, q3 = -90 deg)."""
-    puma = rtb.models.DH.Puma560()
+    puma = rtb().models.DH.Puma560()
     q0, q1 = np.asarray(puma.qz) / DEG, np.asarray(puma.qr) / DEG
     result = almove.Session().run(_program("with profile = quintic", q0, q1), rate=100.0)
     tr = result.trajectories["barm"]
-    ref = rtb.jtraj(puma.qz, puma.qr, tr.t)
+    ref = rtb().jtraj(puma.qz, puma.qr, tr.t)
     np.testing.assert_allclose(tr.q, ref.q, rtol=0, atol=1e-9)
     np.testing.assert_allclose(tr.qd, ref.qd, rtol=0, atol=1e-9)
     np.testing.assert_allclose(tr.qdd, ref.qdd, rtol=0, atol=1e-9)
@@ -74,7 +81,7 @@ def test_lspb_equals_trapezoidal_with_matching_blend_acceleration():
     result = almove.Session().run(_program(clause), rate=100.0)
     tr = result.trajectories["barm"]
     for j in range(6):
-        ref = rtb.trapezoidal(Q0[j] * DEG, Q1[j] * DEG, tr.t)
+        ref = rtb().trapezoidal(Q0[j] * DEG, Q1[j] * DEG, tr.t)
         assert ref.tblend == pytest.approx(T / 3, rel=1e-12)
         # Blend boundaries (t = T/3, 2T/3) are not sample times at 100 Hz, so the piecewise
         # accelerations agree everywhere they are compared.
@@ -88,6 +95,6 @@ def test_lspb_with_the_default_blend_is_not_rtbs_default():
     V = 1.5 d/T (blends of T/3): the same family, different parameters. Both go rest to rest."""
     result = almove.Session().run(_program("with profile = lspb"), rate=100.0)
     tr = result.trajectories["barm"]
-    ref = rtb.trapezoidal(Q0[0] * DEG, Q1[0] * DEG, tr.t)
+    ref = rtb().trapezoidal(Q0[0] * DEG, Q1[0] * DEG, tr.t)
     assert not np.allclose(tr.qd[:, 0], ref.qd, atol=1e-6)
     assert tr.q[0, 0] == pytest.approx(ref.q[0]) and tr.q[-1, 0] == pytest.approx(ref.q[-1])
