@@ -75,8 +75,20 @@ print("end");
 # --- CSV ---------------------------------------------------------------------------------
 
 
-def test_csv_header_per_arm_in_declaration_order_lower_case(tmp_path):
-    _, header, _ = run_csv(tmp_path, TWO_ARMS)
+@pytest.fixture(scope="module")
+def two_arms_csv(tmp_path_factory) -> tuple[list[str], list[list[str]]]:
+    """(header, rows) of ``almove run PROG.al --csv FILE`` on TWO_ARMS, run once for the tests
+    that read it (none changes it); under xdist they share a worker (xdist_group)."""
+    _, header, rows = run_csv(tmp_path_factory.mktemp("two_arms"), TWO_ARMS)
+    return header, rows
+
+
+TWO_ARMS_CSV = pytest.mark.xdist_group("test_outputs: two_arms_csv")
+
+
+@TWO_ARMS_CSV
+def test_csv_header_per_arm_in_declaration_order_lower_case(two_arms_csv):
+    header, _ = two_arms_csv
     assert header == ["t"] + arm_columns("zeta", 2) + arm_columns("alpha", 1)
 
 
@@ -92,8 +104,9 @@ def test_csv_header_of_the_default_arm(tmp_path):
     assert len(rows) > 2
 
 
-def test_csv_time_strictly_increases_and_samples_each_motion(tmp_path):
-    _, header, rows = run_csv(tmp_path, TWO_ARMS)
+@TWO_ARMS_CSV
+def test_csv_time_strictly_increases_and_samples_each_motion(two_arms_csv):
+    header, rows = two_arms_csv
     col = columns(header, rows)
     t = col["t"]
     assert t[0] == 0.0
@@ -114,8 +127,9 @@ def test_csv_time_strictly_increases_and_samples_each_motion(tmp_path):
     np.testing.assert_allclose(inside, expected, rtol=0, atol=1e-12)
 
 
-def test_csv_one_row_where_one_motion_ends_and_the_next_begins(tmp_path):
-    _, header, rows = run_csv(tmp_path, TWO_ARMS)
+@TWO_ARMS_CSV
+def test_csv_one_row_where_one_motion_ends_and_the_next_begins(two_arms_csv):
+    header, rows = two_arms_csv
     col = columns(header, rows)
     t = col["t"]
     at = np.flatnonzero(np.abs(t - 0.333) < 1e-9)
@@ -131,8 +145,9 @@ def test_csv_one_row_where_one_motion_ends_and_the_next_begins(tmp_path):
     assert col["zeta.q1"][i] == pytest.approx(2 * DEG, abs=1e-12)
 
 
-def test_csv_numbers_round_trip_and_match_the_api(tmp_path):
-    _, header, rows = run_csv(tmp_path, TWO_ARMS)
+@TWO_ARMS_CSV
+def test_csv_numbers_round_trip_and_match_the_api(two_arms_csv):
+    header, rows = two_arms_csv
     for row in rows:
         for text in row:
             assert repr(float(text)) == text  # Python's repr of the float: shortest round trip
@@ -151,8 +166,9 @@ def test_csv_numbers_round_trip_and_match_the_api(tmp_path):
         assert np.array_equal(col[f"{arm}.hand"], tr.hand)
 
 
-def test_csv_tool_columns_are_the_forward_kinematics(tmp_path):
-    _, header, rows = run_csv(tmp_path, TWO_ARMS)
+@TWO_ARMS_CSV
+def test_csv_tool_columns_are_the_forward_kinematics(two_arms_csv):
+    header, rows = two_arms_csv
     col = columns(header, rows)
     # planar2r, l1 = 0.5, l2 = 0.3, base at (1, 2, 0) turned 90 degrees about z
     q1, q2 = col["zeta.q1"], col["zeta.q2"]
@@ -167,8 +183,9 @@ def test_csv_tool_columns_are_the_forward_kinematics(tmp_path):
     np.testing.assert_allclose(col["alpha.z"], 0.0, rtol=0, atol=1e-12)
 
 
-def test_csv_orientation_columns_are_the_tool_rotation(tmp_path):
-    _, header, rows = run_csv(tmp_path, TWO_ARMS)
+@TWO_ARMS_CSV
+def test_csv_orientation_columns_are_the_tool_rotation(two_arms_csv):
+    header, rows = two_arms_csv
     col = columns(header, rows)
     assert header.index("zeta.rx") == header.index("zeta.z") + 1 and header.index("zeta.hand") == header.index("zeta.rz") + 1
     # planar arms turn about z only: the base's 90 degrees plus q1 + q2 (zeta), q1 (alpha)
@@ -195,8 +212,9 @@ def test_tool_rotation_is_the_forward_kinematics_of_a_puma_even_at_a_half_turn()
         np.testing.assert_allclose(pin.exp3(turn), rot, rtol=0, atol=1e-9)
 
 
-def test_csv_hand_column(tmp_path):
-    _, header, rows = run_csv(tmp_path, TWO_ARMS)
+@TWO_ARMS_CSV
+def test_csv_hand_column(two_arms_csv):
+    header, rows = two_arms_csv
     col = columns(header, rows)
     assert col["alpha.hand"][0] == 0.0 and col["alpha.hand"][-1] == pytest.approx(0.02, abs=1e-15)
     assert np.all(np.diff(col["alpha.hand"]) >= 0) and np.all(col["zeta.hand"] == 0.0)
@@ -213,8 +231,9 @@ def test_csv_rate_1000_sample_count(tmp_path, duration, expected):
     np.testing.assert_allclose(t[:-1], np.arange(len(t) - 1) / 1000, rtol=0, atol=1e-12)
 
 
-def test_csv_cobegin_arms_move_at_the_same_time(tmp_path):
-    _, header, rows = run_csv(tmp_path, TWO_ARMS)
+@TWO_ARMS_CSV
+def test_csv_cobegin_arms_move_at_the_same_time(two_arms_csv):
+    header, rows = two_arms_csv
     col = columns(header, rows)
     zeta_moving = np.abs(col["zeta.qd1"]) > 0
     alpha_moving = np.abs(col["alpha.qd1"]) > 0
@@ -260,13 +279,25 @@ move a to joints(0*deg) via joints(10*deg), joints(20*deg) where duration = 1*se
 """
 
 
-def test_plan_json_fixed_keys(tmp_path):
+@pytest.fixture(scope="module")
+def plan_json(tmp_path_factory) -> tuple[subprocess.CompletedProcess, str]:
+    """``almove plan PROG.al --json FILE`` on PLAN_PROGRAM, run once: (the process, the JSON)."""
+    tmp_path = tmp_path_factory.mktemp("plan_json")
     prog = write(tmp_path, PLAN_PROGRAM)
     out = tmp_path / "plan.json"
     result = almove_cmd("plan", str(prog), "--json", str(out))
+    return result, out.read_text() if out.exists() else ""
+
+
+PLAN_JSON = pytest.mark.xdist_group("test_outputs: plan_json")
+
+
+@PLAN_JSON
+def test_plan_json_fixed_keys(plan_json):
+    result, text = plan_json
     assert result.returncode == 0, result.stderr
     assert "not printed by plan" not in result.stdout
-    doc = json.loads(out.read_text())
+    doc = json.loads(text)
     assert {"arms", "motions"} <= set(doc)
     arms = {a["name"]: a for a in doc["arms"]}
     assert [a["name"] for a in doc["arms"]] == ["a", "p"]
@@ -290,11 +321,11 @@ def test_plan_json_fixed_keys(tmp_path):
     assert [len(m["segments"]) for m in motions] == [1, 2, 3]
 
 
-def test_plan_json_numbers_are_si_and_t0_is_program_time(tmp_path):
-    prog = write(tmp_path, PLAN_PROGRAM)
-    out = tmp_path / "plan.json"
-    assert almove_cmd("plan", str(prog), "--json", str(out)).returncode == 0
-    m1, m2, m3 = json.loads(out.read_text())["motions"]
+@PLAN_JSON
+def test_plan_json_numbers_are_si_and_t0_is_program_time(plan_json):
+    result, text = plan_json
+    assert result.returncode == 0, result.stderr
+    m1, m2, m3 = json.loads(text)["motions"]
     assert m1["t0"] == 0.0 and m1["duration"] == 1.0
     assert m1["segments"][0]["q0"] == [0.0] and m1["segments"][0]["q1"] == pytest.approx([30 * DEG], abs=1e-15)
     assert m1["segments"][0]["qd0"] == [0.0] and m1["segments"][0]["qd1"] == pytest.approx([0.0], abs=1e-12)
