@@ -21,28 +21,38 @@ move p to joints(60*deg, -30*deg) with duration = 2*seconds;
 EMPTY = 'print("nothing moves");\n'
 
 
-def html_of(tmp_path: Path, source: str, name: str) -> Path:
+def html_of(tmp_path: Path, source: str, name: str) -> tuple[subprocess.CompletedProcess, Path]:
+    """`almove run NAME.al --html NAME.html` on ``source``: the finished process and the page."""
     program, page = tmp_path / f"{name}.al", tmp_path / f"{name}.html"
     program.write_text(source)
-    result = subprocess.run([sys.executable, "-m", "almove", "run", str(program), "--quiet", "--html", str(page)],
+    result = subprocess.run([sys.executable, "-m", "almove", "run", str(program), "--html", str(page)],
                             capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
-    return page
+    return result, page
 
 
-def test_the_page_is_self_contained(tmp_path):
-    page = html_of(tmp_path, PROGRAM, "arm").read_text()
+@pytest.fixture(scope="module")
+def pages(tmp_path_factory) -> dict[str, tuple[subprocess.CompletedProcess, Path]]:
+    """The page of PROGRAM ("arm") and of EMPTY ("empty"), each made once for the tests that
+    read them (which share an xdist worker: PAGES)."""
+    tmp_path = tmp_path_factory.mktemp("pages")
+    return {"arm": html_of(tmp_path, PROGRAM, "arm"), "empty": html_of(tmp_path, EMPTY, "empty")}
+
+
+PAGES = pytest.mark.xdist_group("test_html: pages")
+
+
+@PAGES
+def test_the_page_is_self_contained(pages):
+    page = pages["arm"][1].read_text()
     assert "MeshCat.Viewer" in page
     assert "<script src=" not in page and "http://" not in page.split("<script>")[0]
     assert page.count("fetch(\"data:application/octet-binary;base64,") > 5  # objects, paths, animation
 
 
-def test_stdout_is_only_what_the_program_prints(tmp_path):
-    program = tmp_path / "p.al"
-    program.write_text(EMPTY)
-    result = subprocess.run([sys.executable, "-m", "almove", "run", str(program), "--html", str(tmp_path / "p.html")],
-                            capture_output=True, text=True, timeout=120)
-    assert result.stdout == "nothing moves\n"
+@PAGES
+def test_stdout_is_only_what_the_program_prints(pages):
+    assert pages["empty"][0].stdout == "nothing moves\n"
 
 
 def screenshot(page: Path, out: Path) -> np.ndarray:
@@ -56,10 +66,11 @@ def screenshot(page: Path, out: Path) -> np.ndarray:
     return np.asarray(Image.open(out).convert("RGB"), dtype=float)
 
 
+@PAGES
 @pytest.mark.skipif(CHROMIUM is None, reason="needs Debian's chromium (.ci/run installs it)")
-def test_a_real_browser_draws_the_robot(tmp_path):
-    robot = screenshot(html_of(tmp_path, PROGRAM, "arm"), tmp_path / "arm.png")
-    empty = screenshot(html_of(tmp_path, EMPTY, "empty"), tmp_path / "empty.png")
+def test_a_real_browser_draws_the_robot(tmp_path, pages):
+    robot = screenshot(pages["arm"][1], tmp_path / "arm.png")
+    empty = screenshot(pages["empty"][1], tmp_path / "empty.png")
     assert robot.shape == empty.shape == (480, 640, 3)
     differs = np.abs(robot - empty).max(axis=2) > 40
     # The arm (orange links, dark joints) covers a visible part of the picture.
