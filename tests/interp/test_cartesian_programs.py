@@ -9,6 +9,7 @@ what they should get.
 
 from __future__ import annotations
 
+import functools
 import io
 import math
 import re
@@ -89,8 +90,14 @@ print("not reached");
 NUMBER = r"(-?[0-9.]+(?:e[-+]?\d+)?)"
 
 
+@functools.cache
+def problem1_failure() -> CartesianUnreachable:
+    """PROBLEM1's error, run once for the tests that read it."""
+    return failure(PROBLEM1, CartesianUnreachable)
+
+
 def test_problem1_a_line_through_the_hole_is_cartesian_unreachable():
-    e = failure(PROBLEM1, CartesianUnreachable)
+    e = problem1_failure()
     assert e.exit_code == 70
     assert spanned(PROBLEM1, e.span) == "move p to vector(-0.8, 0.3, 0)*m linearly"
     assert e.output == "start [0.8, 0.3, 0] m\n"  # what ran before
@@ -136,7 +143,7 @@ def test_problem1_exit_status_and_diagnostic(tmp_path):
 
 
 def test_problem1_fraction_of_the_way_is_the_fraction_of_the_distance():
-    e = failure(PROBLEM1, CartesianUnreachable)
+    e = problem1_failure()
     x = float(re.search(rf"at \[{NUMBER},", e.message).group(1))
     along = (0.8 - x) / 1.6
     percent = int(re.search(r"(\d+)% of the way", e.message).group(1))
