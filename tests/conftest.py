@@ -2,7 +2,8 @@
 
 - A fresh session, and a helper that runs AL source and returns its output.
 - Hypothesis: no deadline anywhere (a loaded machine is slow, not wrong), no example database
-  (nothing written into the tree; a failure prints the blob that reproduces it), and
+  (a failure prints the blob that reproduces it), nothing written into the tree (its cache of
+  constants goes to ~/.cache/almove-tests/hypothesis), and
   derandomized when the environment variable ``CI`` is set to anything but ``""``, ``0`` or
   ``false``, so that CI draws the same examples every run (docs/commands.md, "The test suite").
 - Subprocesses (``sys.executable -m almove ...``) import the same almove as the tests do: the
@@ -28,6 +29,10 @@ from almove.interp.session import Session
 
 # -- hypothesis ----------------------------------------------------------------------------
 
+# Hypothesis keeps other files too (a cache of the constants in the code under test): outside
+# the tree, unless HYPOTHESIS_STORAGE_DIRECTORY says where.
+os.environ.setdefault("HYPOTHESIS_STORAGE_DIRECTORY", str(
+    Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "almove-tests" / "hypothesis"))
 settings.register_profile("almove", deadline=None, database=None, print_blob=True)
 settings.register_profile("almove-ci", settings.get_profile("almove"), derandomize=True)
 
