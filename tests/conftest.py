@@ -3,9 +3,9 @@
 - A fresh session, and a helper that runs AL source and returns its output.
 - Hypothesis: no deadline anywhere (a loaded machine is slow, not wrong), no example database
   (a failure prints the blob that reproduces it), nothing written into the tree (its cache of
-  constants goes to ~/.cache/almove-tests/hypothesis), and
-  derandomized when the environment variable ``CI`` is set to anything but ``""``, ``0`` or
-  ``false``, so that CI draws the same examples every run (docs/commands.md, "The test suite").
+  constants goes to ~/.cache/almove-tests/hypothesis), and derandomized when the environment
+  variable ``CI`` is set to anything but ``""``, ``0``, ``false`` or ``no``, so that CI draws
+  the same examples every run (docs/commands.md, "The test suite").
 - Subprocesses (``sys.executable -m almove ...``) import the same almove as the tests do: the
   checkout's, first on ``PYTHONPATH``, not whatever copy is installed.
 - One run per program under programs/ (``program_run``), shared by the golden test and the
