@@ -33,7 +33,9 @@ from almove.interp.session import Session
 # the tree, unless HYPOTHESIS_STORAGE_DIRECTORY says where.
 os.environ.setdefault("HYPOTHESIS_STORAGE_DIRECTORY", str(
     Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "almove-tests" / "hypothesis"))
-settings.register_profile("almove", deadline=None, database=None, print_blob=True)
+# (From Hypothesis' own defaults, not from its "ci" profile, which it loads itself where CI is set.)
+settings.register_profile("almove", settings.get_profile("default"), deadline=None, database=None,
+                          print_blob=True, derandomize=False)
 settings.register_profile("almove-ci", settings.get_profile("almove"), derandomize=True)
 
 
