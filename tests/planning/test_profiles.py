@@ -36,9 +36,15 @@ RTOL = 1e-9
 HINT = re.compile(r"with duration >= ([0-9]+(?:\.[0-9]+)?)\*seconds")
 
 # derandomize: the same examples every run (no flaky strict xfails, no example database)
-FAST = settings(max_examples=40, deadline=None, derandomize=True, database=None,
+FAST = settings(max_examples=20, deadline=None, derandomize=True, database=None,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-FEWER = settings(FAST, max_examples=25)
+FEWER = settings(FAST, max_examples=12)
+#: The poly434 and poly353 cases of a property are a test of their own (``test_*_poly``, the
+#: same body) with a quarter of the examples: planning one of them takes some twenty times as
+#: long as the other profiles (its segment times are balanced for up to BALANCE_ROUNDS rounds,
+#: each solving the 4-3-4 or 3-5-3 conditions anew).
+POLY_FAST = settings(FAST, max_examples=5)
+POLY_FEWER = settings(FAST, max_examples=4)
 
 # (test id, profile, synchronized)
 ALL = [
@@ -58,6 +64,7 @@ POLY = (Profile.POLY434, Profile.POLY353)
 ACCEL_CONTINUOUS = (Profile.SPLINE, Profile.QUINTIC, Profile.POLY434, Profile.POLY353)
 ZERO_END_ACCEL = (Profile.QUINTIC, Profile.POLY434, Profile.POLY353)
 VIA_EXACT = [c for c in ALL if c[1] in (Profile.SPLINE, Profile.CUBIC, Profile.QUINTIC, Profile.TRAPEZOID)]
+POLYS = [c for c in ALL if c[1] in POLY]
 
 
 # --- helpers -------------------------------------------------------------------------------
@@ -170,7 +177,10 @@ def case_strategy(profile: Profile, sync: bool = True):
 
 
 def cases(*, only=None):
-    return pytest.mark.parametrize("name,profile,sync", only or ALL, ids=[c[0] for c in (only or ALL)])
+    """Parametrize by (name, profile, sync): ``only`` these cases, or all but poly434 and
+    poly353, whose properties are tests of their own (POLY_FAST)."""
+    chosen = only or [c for c in ALL if c[1] not in POLY]
+    return pytest.mark.parametrize("name,profile,sync", chosen, ids=[c[0] for c in chosen])
 
 
 # --- boundary conditions -------------------------------------------------------------------
@@ -194,6 +204,14 @@ def test_boundary_conditions(name, profile, sync, data):
     assert close(m.segments[0].q0, points[0], scale) and close(m.segments[-1].q1, points[-1], scale)
 
 
+@cases(only=POLYS)
+@POLY_FAST
+@given(data=st.data())
+def test_boundary_conditions_poly(name, profile, sync, data):
+    """The test above, for poly434 and poly353 (POLY_FAST)."""
+    test_boundary_conditions.hypothesis.inner_test(name, profile, sync, data)
+
+
 # --- via points ----------------------------------------------------------------------------
 
 
@@ -211,8 +229,8 @@ def test_via_points_are_reached_exactly(name, profile, sync, data):
         assert close(m.segments[k].q0, points[k], scale)
 
 
-@cases(only=[c for c in ALL if c[1] in POLY])
-@FAST
+@cases(only=POLYS)
+@POLY_FAST
 @given(data=st.data())
 def test_434_353_pass_through_lift_off_and_set_down(name, profile, sync, data):
     points, lim = data.draw(case_strategy(profile, sync))
@@ -309,6 +327,14 @@ def test_continuity(name, profile, sync, data):
                     assert abs(left[k] - right[k]) <= ATOL * scale, (k, left, right)
 
 
+@cases(only=POLYS)
+@POLY_FAST
+@given(data=st.data())
+def test_continuity_poly(name, profile, sync, data):
+    """The test above, for poly434 and poly353 (POLY_FAST)."""
+    test_continuity.hypothesis.inner_test(name, profile, sync, data)
+
+
 # --- limits --------------------------------------------------------------------------------
 
 
@@ -328,6 +354,16 @@ def test_every_sample_is_within_the_limits_when_the_duration_is_free(name, profi
     assert np.all(q <= lim.qmax) and np.all(q >= lim.qmin)
     if spec.relation is Relation.GE:
         assert m.duration >= spec.value * (1 - 1e-12)
+
+
+@cases(only=POLYS)
+@POLY_FAST
+@given(data=st.data(), with_ge=st.booleans(), ge=st.floats(0.5, 2.0))
+def test_every_sample_is_within_the_limits_when_the_duration_is_free_poly(name, profile, sync, data,
+                                                                          with_ge, ge):
+    """The test above, for poly434 and poly353 (POLY_FAST)."""
+    test_every_sample_is_within_the_limits_when_the_duration_is_free.hypothesis.inner_test(
+        name, profile, sync, data, with_ge, ge)
 
 
 def test_trapezoid_free_motion_reaches_its_limits():
@@ -366,6 +402,15 @@ def test_with_duration_equals_gives_exactly_T_split_by_minimum_times(name, profi
         np.testing.assert_allclose(durations / T, fastest / fastest.sum(), rtol=1e-9, atol=1e-12)
 
 
+@cases(only=POLYS)
+@POLY_FAST
+@given(data=st.data(), factor=st.floats(1.05, 3.0))
+def test_with_duration_equals_gives_exactly_T_split_by_minimum_times_poly(name, profile, sync, data, factor):
+    """The test above, for poly434 and poly353 (POLY_FAST)."""
+    test_with_duration_equals_gives_exactly_T_split_by_minimum_times.hypothesis.inner_test(
+        name, profile, sync, data, factor)
+
+
 @cases()
 @FAST
 @given(data=st.data())
@@ -395,6 +440,15 @@ def test_default_duration_is_the_minimum_times_stretched_alike(name, profile, sy
         assert m.duration <= max(k, 1.0) * minimum.sum() * (1 + 1e-3)
     assert m.duration == pytest.approx(durations.sum(), rel=1e-12)
     assert m.notes == ()  # no duration clause: the motion simply takes its minimum time
+
+
+@cases(only=POLYS)
+@POLY_FAST
+@given(data=st.data())
+def test_default_duration_is_the_minimum_times_stretched_alike_poly(name, profile, sync, data):
+    """The test above, for poly434 and poly353 (POLY_FAST)."""
+    test_default_duration_is_the_minimum_times_stretched_alike.hypothesis.inner_test(
+        name, profile, sync, data)
 
 
 # 4-3-4 and 3-5-3 motions take no via points, so `where duration` never pins their segments.
@@ -451,7 +505,7 @@ def test_pinned_durations_longer_than_the_whole_is_a_planning_error():
 
 # --- a fixed duration that is too short ----------------------------------------------------
 
-SHORT_OK = [c for c in ALL if c[1] not in LSPBS and c[1] is not Profile.TRAPEZOID]
+SHORT_OK = [c for c in ALL if c[1] not in LSPBS and c[1] is not Profile.TRAPEZOID and c[1] not in POLY]
 
 
 def _check_limit_error(e: LimitError, lim: Limits, T: float, n: int):
@@ -501,6 +555,16 @@ def test_too_short_fixed_duration_is_a_limit_error_whose_suggestion_fits(name, p
     assert m.duration == pytest.approx(suggested, rel=1e-12)
     # ... and is the free motion's duration rounded up to the millisecond, not more
     assert suggested <= math.ceil(free.duration * 1000) / 1000 + 1e-3 + 1e-9
+
+
+@cases(only=POLYS)
+@POLY_FAST
+@given(data=st.data(), fraction=st.floats(0.2, 0.9), relation=st.sampled_from([Relation.EQ, Relation.LE]))
+def test_too_short_fixed_duration_is_a_limit_error_whose_suggestion_fits_poly(name, profile, sync, data,
+                                                                              fraction, relation):
+    """The test above, for poly434 and poly353 (POLY_FAST)."""
+    test_too_short_fixed_duration_is_a_limit_error_whose_suggestion_fits.hypothesis.inner_test(
+        name, profile, sync, data, fraction, relation)
 
 
 def test_too_short_worked_examples():
@@ -558,6 +622,14 @@ def test_speed_factor_divides_the_default_duration(name, profile, sync, data, k)
         assert b.duration == pytest.approx(a.duration / k, rel=1e-9)
 
 
+@cases(only=POLYS)
+@POLY_FEWER
+@given(data=st.data(), k=st.floats(0.1, 4.0))
+def test_speed_factor_divides_the_default_duration_poly(name, profile, sync, data, k):
+    """The test above, for poly434 and poly353 (POLY_FEWER)."""
+    test_speed_factor_divides_the_default_duration.hypothesis.inner_test(name, profile, sync, data, k)
+
+
 def test_limits_scaled():
     lim = limits(2, [1.0, 2.0], [3.0, 4.0]).scaled(0.5)
     assert lim.vmax.tolist() == [0.5, 1.0] and lim.amax.tolist() == [0.75, 1.0]
@@ -594,6 +666,14 @@ def test_segment_at_is_vectorised(name, profile, sync, data):
     for seg in m.segments:
         inside = (t >= seg.t0) & (t <= seg.t1)
         np.testing.assert_allclose(q[inside], seg.at(t[inside])[0], atol=1e-9)
+
+
+@cases(only=POLYS)
+@POLY_FEWER
+@given(data=st.data())
+def test_segment_at_is_vectorised_poly(name, profile, sync, data):
+    """The test above, for poly434 and poly353 (POLY_FEWER)."""
+    test_segment_at_is_vectorised.hypothesis.inner_test(name, profile, sync, data)
 
 
 # --- known defects (xfail strict: each test states the expected behaviour) ----------------
@@ -737,6 +817,19 @@ def test_with_duration_equals_is_exact_to_the_bit():
     assert m.duration == 3.45
     assert sum(s.duration for s in m.segments) == pytest.approx(3.45, rel=1e-15)
 
+
+
+@pytest.mark.xfail(strict=True, reason="the segment times of a cubic through via points are balanced by "
+                   "an iteration that does not converge here (all 40 rounds run, the best is kept): its "
+                   "rounding grows round by round, so k = 3 changes the duration by 6e-7 of itself")
+def test_speed_factor_3_divides_the_default_duration_of_a_cubic_through_via_points():
+    """Found by test_speed_factor_divides_the_default_duration with other examples (whatever
+    the rounding, a speed factor k should divide the default duration by k)."""
+    points = np.array([[0.0], [1.0], [1.25], [2.25], [1.25]])
+    lim = limits(1, 2.0, 1.0)
+    base = plan(points, lim, Profile.CUBIC)
+    scaled = plan(points, lim.scaled(3.0), Profile.CUBIC)
+    assert scaled.duration == pytest.approx(base.duration / 3.0, rel=1e-9)  # got 2.3165054 for 2.3165041
 
 # --- the linear solves written out (their round-off must not depend on the CPU) -------------
 

@@ -8,7 +8,6 @@ import io
 import re
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -167,13 +166,6 @@ def test_deep_nesting_with_a_static_error_inside_is_located(here):
     assert_diagnostic(err, "unknown name 'nosuch'")
 
 
-def test_runaway_recursion_is_located(here):
-    code, _, err = cli(here, "procedure p(scalar n); if n > 0 then p(n - 1);\np(100000);")
-    assert code == 70
-    assert_diagnostic(err, "nest more than")
-    assert err.startswith("prog.al:1:38: ")  # the call that recursed once too often
-
-
 # -- files, the empty program, options -------------------------------------------------------
 
 @pytest.mark.parametrize("command", ["run", "check", "plan"])
@@ -230,13 +222,23 @@ def test_deadlock_after_output(here):
 @pytest.mark.parametrize("name, code, fragment", [
     ("division_by_zero", 70, "division by zero"), ("deadlock", 70, "nothing can signal"),
     ("step_limit", 70, "more than 1,000,000 statements"), ("not_utf8", 65, "not valid UTF-8"),
-    ("joint_count", 65, "needs 6 joint values"), ("unreachable_frame", 70, "cannot reach")])
+    ("joint_count", 65, "needs 6 joint values"), ("unreachable_frame", 70, "cannot reach"),
+    ("runaway_recursion", 70, "nest more than")])
 def test_hostile_cases_covered_by_golden_programs(name, code, fragment):
     golden = (ERRORS / f"{name}.golden").read_text(encoding="utf-8")
     assert golden.startswith(f"== exit {code}\n")
     stderr = golden.split("== stderr", 1)[1].split("\n", 1)[1]
     assert re.match(rf"^{name}\.al:\d+:\d+: error: ", stderr) and fragment in stderr
     assert "Traceback" not in golden
+
+
+def test_runaway_recursion_is_located_at_the_call_that_recursed_once_too_often():
+    """From its golden program (tests/test_programs.py runs it): the diagnostic points at the
+    recursive call inside the procedure, not at the first call."""
+    source = (ERRORS / "runaway_recursion.al").read_text(encoding="utf-8").splitlines()
+    stderr = (ERRORS / "runaway_recursion.golden").read_text(encoding="utf-8").split("== stderr", 1)[1]
+    line, col = map(int, re.search(r"^runaway_recursion\.al:(\d+):(\d+): error: ", stderr, re.M).groups())
+    assert source[line - 1][col - 1:].startswith("countdown(n - 1)")
 
 
 # -- values at the ends of the float range ---------------------------------------------------
@@ -274,14 +276,43 @@ LONG = {  # the longest duration is 1e9 s; the samples of a run at most 10,000,0
 }
 
 
+RUN_SAMPLES = 10_000_000  # the most samples a run records (docs/commands.md)
+
+
+@pytest.fixture
+def samples_made(monkeypatch) -> list[int]:
+    """The number of sample times of every call of ``sample_times`` made while the test runs,
+    wherever the interpreter, planning and execution import it from."""
+    import importlib
+    import pkgutil
+
+    import almove
+    from almove.planning import plan
+
+    for info in pkgutil.walk_packages(almove.__path__, "almove."):
+        if info.name.split(".")[1] in ("interp", "planning", "execution"):
+            importlib.import_module(info.name)
+    made: list[int] = []
+    original = plan.sample_times
+
+    def counted(*args, **kwargs):
+        times = original(*args, **kwargs)
+        made.append(len(times))
+        return times
+
+    for module in [m for name, m in sys.modules.items() if name.startswith("almove.")]:
+        if getattr(module, "sample_times", None) is original:
+            monkeypatch.setattr(module, "sample_times", counted)
+    return made
+
+
 @pytest.mark.parametrize("name", sorted(LONG))
-def test_a_motion_too_long_to_sample_is_an_error(here, name):
+def test_a_motion_too_long_to_sample_is_an_error(here, samples_made, name):
     source, fragment = LONG[name]
-    started = time.monotonic()
     code, _, err = cli(here, source, "--quiet")
     assert code == 70
     assert_diagnostic(err, fragment)
-    assert time.monotonic() - started < 10  # refused before anything is sampled
+    assert sum(samples_made) <= RUN_SAMPLES  # refused before it is sampled
 
 
 def test_a_rate_too_high_to_sample_is_an_error(here):
