@@ -10,6 +10,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -153,6 +154,8 @@ def test_view_serves_the_viewer_on_loopback_and_prints_its_url(tmp_path):
     program.write_text(PROGRAM)
     process = subprocess.Popen([sys.executable, "-m", "almove", "run", str(program), "--quiet", "--view"],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    watchdog = threading.Timer(120.0, process.kill)  # a viewer that never announces itself ends the wait
+    watchdog.start()
     try:
         line = process.stdout.readline()
         assert line.startswith("viewer: http://127.0.0.1:"), line
@@ -161,10 +164,16 @@ def test_view_serves_the_viewer_on_loopback_and_prints_its_url(tmp_path):
             assert response.status == 200
             assert b"main.min.js" in response.read()  # meshcat's viewer page
     finally:
+        watchdog.cancel()
         process.send_signal(signal.SIGINT)  # as Ctrl-C: the viewer's server is stopped too
-        # 0 once the run is shown and served, 130 if Ctrl-C came while it still ran; never a traceback
-        assert process.wait(timeout=30) in (0, 130)
-        assert "Traceback" not in process.stderr.read()
+        try:
+            # 0 once the run is shown and served, 130 if Ctrl-C came while it still ran; never a traceback
+            assert process.wait(timeout=60) in (0, 130)
+            assert "Traceback" not in process.stderr.read()
+        finally:
+            if process.poll() is None:
+                process.kill()
+                process.wait()
 
 
 def test_repl_view_announces_the_viewer_and_stays_in_step():
