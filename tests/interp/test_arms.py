@@ -398,7 +398,7 @@ def test_invalid_urdf_writes_only_the_diagnostic(tmp_path):
     (tmp_path / "bad.urdf").write_text("this is not xml\n")
     (tmp_path / "prog.al").write_text('arm t = urdf("bad.urdf");\n')
     result = subprocess.run([sys.executable, "-m", "almove", "run", "prog.al"], cwd=tmp_path,
-                            capture_output=True, text=True)
+                            capture_output=True, text=True, timeout=120)
     assert result.returncode == 65
     assert result.stderr.startswith("prog.al:1:14: error: 'bad.urdf' is not a URDF file: it is not XML")
     assert len(result.stderr.splitlines()) == 3  # the diagnostic alone: no complaint of the parser
@@ -541,14 +541,14 @@ def test_run_with_robot_option_changes_barm(tmp_path):
     program = tmp_path / "file.al"
     program.write_text("print(barm);\nprint(joints(barm));\n")
     result = subprocess.run([sys.executable, "-m", "almove", "run", "--robot", "ur5", str(program)],
-                            capture_output=True, text=True)
+                            capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
     assert lines(result.stdout) == [
         "frame(rot([0.707106781, 0.707106781, 0], 3.14159265 rad), [-0.4869, -0.10915, 0.432159] m)",
         "joints(0 rad, -1.57079633 rad, 1.57079633 rad, -1.57079633 rad, -1.57079633 rad, 0 rad)",
     ]
     default = subprocess.run([sys.executable, "-m", "almove", "run", str(program)],
-                             capture_output=True, text=True)
+                             capture_output=True, text=True, timeout=120)
     assert lines(default.stdout)[0] == \
         "frame(rot([0, 1, 0], 1.57079633 rad), [0.596303149, -0.15005, 0.657475732] m)"
 
@@ -557,14 +557,15 @@ def test_run_with_an_unknown_robot_is_a_usage_error(tmp_path):
     program = tmp_path / "file.al"
     program.write_text("print(barm);\n")
     result = subprocess.run([sys.executable, "-m", "almove", "run", "--robot", "nosuch", str(program)],
-                            capture_output=True, text=True)
+                            capture_output=True, text=True, timeout=120)
     assert result.returncode == 2
     assert "invalid choice: 'nosuch'" in result.stderr
 
 
 @pytest.fixture(scope="module")
 def robots_listing() -> str:
-    result = subprocess.run([sys.executable, "-m", "almove", "robots"], capture_output=True, text=True)
+    result = subprocess.run([sys.executable, "-m", "almove", "robots"], capture_output=True, text=True,
+                            timeout=120)
     assert result.returncode == 0, result.stderr
     return result.stdout
 
