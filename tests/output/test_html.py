@@ -135,7 +135,7 @@ def robot_rows(image: np.ndarray) -> float:
 @pytest.mark.parametrize("name", FRAMED)
 def test_the_camera_looks_down_on_the_arm_and_the_arm_fills_the_picture(tmp_path, name):
     source, floor = FRAMED[name]
-    page = html_of(tmp_path, source, name)
+    _, page = html_of(tmp_path, source, name)
     text = page.read_text()
     end = text.rindex("</body>")
     page.write_text(text[:end] + PROBE + text[end:])
