@@ -116,8 +116,10 @@ setTimeout(probe, 100);
 """
 MOVE = "move barm to barm * trans(nilrot, vector(0, 0, 5)*cm) with duration = 0.5*seconds;\n"
 #: name: (program, the floor's height [m])
-FRAMED = {model: (f"arm barm = {model};\n" + MOVE, 0.0) for model in ("puma560", "ur5", "panda", "stanford_arm")}
-FRAMED["placed"] = ("arm barm = puma560 at frame(nilrot, vector(2, 1.5, 0.8)*m);\n" + MOVE, 0.8)
+# In the browser: the tallest arm at the station, and one placed off it on a raised floor (each
+# takes a browser's start; tests/output/test_scene.py frames every arm in numbers).
+FRAMED = {"puma560": ("arm barm = puma560;\n" + MOVE, 0.0),
+          "placed": ("arm barm = puma560 at frame(nilrot, vector(2, 1.5, 0.8)*m);\n" + MOVE, 0.8)}
 
 
 def robot_rows(image: np.ndarray) -> float:
