@@ -96,6 +96,9 @@ PROBE = """<script>
 let last = "", steady = 0;
 function probe() {
   const station = viewer.scene_tree.find(["meshcat", "almove"]).object;
+  // (matrixWorld is otherwise brought up to date only by a render, which may not have come yet)
+  viewer.scene.updateMatrixWorld(true);
+  viewer.camera.updateMatrixWorld(true);
   const eye = station.worldToLocal(viewer.camera.getWorldPosition(viewer.camera.position.clone()));
   const reading = eye.toArray().join(" ");
   steady = reading == last ? steady + 1 : 0;
