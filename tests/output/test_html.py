@@ -89,9 +89,17 @@ def test_a_real_browser_draws_the_robot(tmp_path, pages):
     assert orange.sum() > 100, orange.sum()
 
 
-# Once the scene is loaded (its animation too, and the camera still for half a second): the
-# camera's position in the station (the frame of meshcat's /meshcat/almove, where the scene is)
-# written into the page, and the controls hidden so that the screenshot is the 3D view alone.
+#: Counts the commands meshcat has handled. The page fetches each of its COMMANDS on its own and
+#: handles them as the fetches complete, in any order: the camera's may come after the
+#: animation's, so the probe waits for all of them. Put before the page's first fetch.
+COUNTER = """var handled = 0, COMMANDS = {commands};
+viewer.handle_command_bytearray = ((handle) => (bytes) => {{ handle(bytes); handled += 1; }})(
+  viewer.handle_command_bytearray.bind(viewer));
+"""
+# Once meshcat has handled every command (COUNTER) and the camera has been still for half a
+# second: the camera's position in the station (the frame of meshcat's /meshcat/almove, where
+# the scene is) written into the page, and the controls hidden so that the screenshot is the 3D
+# view alone.
 PROBE = """<script>
 let last = "", steady = 0;
 function probe() {
@@ -100,7 +108,7 @@ function probe() {
   const reading = eye.toArray().join(" ");
   steady = reading == last ? steady + 1 : 0;
   last = reading;
-  if (station.children.length == 0 || viewer.animator.duration == 0 || steady < 5) {
+  if (handled < COMMANDS || steady < 5) {
     setTimeout(probe, 100);  // meshcat's commands still being read
     return;
   }
@@ -137,8 +145,9 @@ def test_the_camera_looks_down_on_the_arm_and_the_arm_fills_the_picture(tmp_path
     source, floor = FRAMED[name]
     _, page = html_of(tmp_path, source, name)
     text = page.read_text()
-    end = text.rindex("</body>")
-    page.write_text(text[:end] + PROBE + text[end:])
+    first, end = text.index('fetch("data:'), text.rindex("</body>")
+    counter = COUNTER.format(commands=text.count('fetch("data:'))
+    page.write_text(text[:first] + counter + text[first:end] + PROBE + text[end:])
     dom = chromium(page, "--dump-dom", budget=2000).stdout
     eye = re.search(r'<pre id="probe"[^>]*>camera ([^ <]+) ([^ <]+) ([^ <]+)<', dom)
     assert eye is not None, "the page did not load its scene"
