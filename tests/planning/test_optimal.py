@@ -11,8 +11,14 @@ import almove
 from almove.errors import LimitError
 from almove.planning.optimal import joint_lines
 
-toppra = pytest.importorskip("toppra")
-toppra.setup_logging("WARNING")
+
+def topp_ra():
+    """TOPP-RA (the `peers` extra), imported by the test that compares with it: its import takes
+    seconds, which no other test should pay; without it that test is skipped."""
+    toppra = pytest.importorskip("toppra")
+    toppra.setup_logging("WARNING")
+    return toppra
+
 
 START = "move barm to joints(0*deg, 0*deg, 0*deg, 0*deg, 0*deg, 0*deg);\n"
 A = "joints(10*deg, 30*deg, 20*deg, 40*deg, 10*deg, 0*deg)"
@@ -31,7 +37,9 @@ def test_one_segment_is_the_synchronised_trapezoid():
     assert optimal.duration == pytest.approx(trapezoid.duration, rel=1e-3)  # its grid and margin
 
 
+@pytest.mark.xdist_group("toppra")  # one worker imports TOPP-RA (seconds)
 def test_via_points_take_topp_ras_time_on_the_same_path():
+    toppra = topp_ra()
     result, motion = last(f"move barm to {C} via {A}, {B} with profile = time_optimal;", rate=1000.0)
     points = np.radians([[0, 0, 0, 0, 0, 0], [10, 30, 20, 40, 10, 0], [40, 10, 0, 0, 60, 30], [30, 60, -50, 0, 30, 10]])
     path = joint_lines(points)
