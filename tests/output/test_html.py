@@ -69,11 +69,15 @@ def chromium(page: Path, *args: str, budget: int = 4000) -> subprocess.Completed
                           capture_output=True, text=True, timeout=120, check=True)
 
 
-def screenshot(page: Path, out: Path, budget: int = 4000) -> np.ndarray:
+def picture(png: Path) -> np.ndarray:
     from PIL import Image
 
+    return np.asarray(Image.open(png).convert("RGB"), dtype=float)
+
+
+def screenshot(page: Path, out: Path, budget: int = 4000) -> np.ndarray:
     chromium(page, f"--screenshot={out}", budget=budget)
-    return np.asarray(Image.open(out).convert("RGB"), dtype=float)
+    return picture(out)
 
 
 @PAGES
@@ -153,11 +157,13 @@ def test_the_camera_looks_down_on_the_arm_and_the_arm_fills_the_picture(tmp_path
     first, end = text.index('fetch("data:'), text.rindex("</body>")
     counter = COUNTER.format(commands=text.count('fetch("data:'))
     page.write_text(text[:first] + counter + text[first:end] + PROBE + text[end:])
-    dom = chromium(page, "--dump-dom", budget=2000).stdout
+    png = tmp_path / f"{name}.png"
+    # one run of the page: its DOM and its picture, both at the end of the same 2 s
+    dom = chromium(page, "--dump-dom", f"--screenshot={png}", budget=2000).stdout
     eye = re.search(r'<pre id="probe"[^>]*>camera ([^ <]+) ([^ <]+) ([^ <]+)<', dom)
     assert eye is not None, "the page did not load its scene"
     assert float(eye.group(3)) > floor + 0.3, eye.groups()  # above the floor, looking down
-    share = robot_rows(screenshot(page, tmp_path / f"{name}.png", budget=2000))
+    share = robot_rows(picture(png))
     assert share >= 0.35, share
 
 
