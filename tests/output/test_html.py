@@ -83,8 +83,8 @@ def screenshot(page: Path, out: Path, budget: int = 4000) -> np.ndarray:
 @PAGES
 @pytest.mark.skipif(CHROMIUM is None, reason="needs Debian's chromium (.ci/run installs it)")
 def test_a_real_browser_draws_the_robot(tmp_path, pages):
-    robot = screenshot(pages["arm"][1], tmp_path / "arm.png")
-    empty = screenshot(pages["empty"][1], tmp_path / "empty.png")
+    robot = screenshot(pages["arm"][1], tmp_path / "arm.png", budget=2000)  # as the camera test's pages
+    empty = screenshot(pages["empty"][1], tmp_path / "empty.png", budget=2000)
     assert robot.shape == empty.shape == (480, 640, 3)
     differs = np.abs(robot - empty).max(axis=2) > 40
     # The arm (orange links, dark joints) covers a visible part of the picture.
